@@ -1,0 +1,3 @@
+"""cohesiveFoam study tool: case handling, run summaries and regime maps."""
+
+__version__ = "0.1.0"

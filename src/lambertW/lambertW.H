@@ -1,0 +1,102 @@
+/*---------------------------------------------------------------------------*\
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+-------------------------------------------------------------------------------
+Namespace
+    Foam::lambertW
+
+Description
+    The principal branch W0 of the Lambert W function (W e^W = x, x >= 0)
+    and the ratio W(x)/x that enters the cohesive (Lambert-W) viscosity and
+    the cohesive dissipation of Gu et al. (2019).
+
+    Two evaluations, selected by name (lambertW::methodNames):
+
+    - winitzki: the closed form of Winitzki (2003),
+          W ~ L (1 - ln(1 + L)/(2 + L)),   L = ln(1 + x),
+      the choice of the reference study; its relative error is below 2 %
+      over x > 0 (maximum 1.97 % near x = 2), exact at 0 and asymptotically
+      exact as x -> infinity.
+    - exact: the Winitzki value refined to machine precision, with Halley's
+      iteration on w e^w - x for x < 1 and Newton's iteration on
+      w + ln w - ln x (no overflow of e^w) for x >= 1.
+
+    W(x)/x is formed without cancellation as x -> 0: log1p(x)/x is used for
+    L/x, and the limit 1 is returned at x = 0.  At x = +inf, W = +inf and
+    W/x = 0.  Negative x (outside the physical range here) is treated as 0.
+
+    References:
+    \verbatim
+        Winitzki, S. (2003).
+        Uniform approximations for transcendental functions.
+        Lecture Notes in Computer Science 2667, 780-789.
+
+        Corless, R.M., Gonnet, G.H., Hare, D.E.G., Jeffrey, D.J.,
+        Knuth, D.E. (1996).
+        On the Lambert W function.
+        Advances in Computational Mathematics 5, 329-359.
+    \endverbatim
+
+SourceFiles
+    lambertW.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef lambertW_H
+#define lambertW_H
+
+#include "scalarField.H"
+#include "volFieldsFwd.H"
+#include "Enum.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace lambertW
+{
+
+//- How W is evaluated
+enum class method
+{
+    winitzki,
+    exact
+};
+
+//- Names of the methods, for dictionary input
+extern const Enum<method> methodNames;
+
+
+// Scalar functions
+
+    //- Winitzki's approximation of W(x)
+    scalar winitzki(const scalar x);
+
+    //- W(x) to machine precision
+    scalar exact(const scalar x);
+
+    //- W(x) with the given method
+    scalar W(const scalar x, const method m);
+
+    //- W(x)/x with the given method, 1 at x = 0, 0 at x = +inf
+    scalar WbyX(const scalar x, const method m);
+
+    //- dW/dx = W/(x (1 + W)), 1 at x = 0 (of the exact W)
+    scalar dWdx(const scalar x);
+
+
+// Field functions
+
+    //- W(x)/x of a field
+    tmp<scalarField> WbyX(const scalarField& x, const method m);
+
+    //- W(x)/x of a volScalarField (internal and boundary values)
+    tmp<volScalarField> WbyX(const volScalarField& x, const method m);
+
+} // End namespace lambertW
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

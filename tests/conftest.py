@@ -1,0 +1,92 @@
+"""Shared fixtures of the cohesiveFoam test suite.
+
+Every OpenFOAM command runs with the environment of etc/bashrc, from an
+argument list (never a shell string), with its output kept in a log file
+next to the case so that a failure can be read afterwards.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+from collections.abc import Sequence
+from pathlib import Path
+
+import pytest
+
+TOP = Path(__file__).resolve().parent.parent
+STOCK_TUTORIALS = Path("/usr/share/doc/openfoam-examples/examples")
+
+
+def _bashrc_environment() -> dict[str, str]:
+    out = subprocess.run(
+        ["bash", "-c", 'source "$1/etc/bashrc" && env -0', "bash", str(TOP)],
+        check=True,
+        capture_output=True,
+    ).stdout.decode()
+    return dict(item.split("=", 1) for item in out.split("\0") if "=" in item)
+
+
+FOAM_ENV = _bashrc_environment()
+
+
+class Runner:
+    """Runs commands in the project's OpenFOAM environment."""
+
+    def __init__(self, env: dict[str, str]) -> None:
+        self.env = env
+
+    def __call__(
+        self,
+        args: Sequence[str | os.PathLike[str]],
+        cwd: Path | None = None,
+        log: str | None = None,
+        check: bool = True,
+        stdin: str | None = None,
+        timeout: float | None = 3600,
+    ) -> subprocess.CompletedProcess[str]:
+        argv = [str(a) for a in args]
+        proc = subprocess.run(
+            argv,
+            cwd=cwd,
+            env=self.env,
+            input=stdin,
+            capture_output=True,
+            text=True,
+            timeout=timeout,
+        )
+        if log is not None and cwd is not None:
+            (Path(cwd) / log).write_text(proc.stdout + proc.stderr)
+        if check and proc.returncode != 0:
+            tail = "\n".join((proc.stdout + proc.stderr).splitlines()[-40:])
+            raise AssertionError(
+                f"{' '.join(argv)} exited {proc.returncode} in {cwd}:\n{tail}"
+            )
+        return proc
+
+
+@pytest.fixture(scope="session")
+def foam() -> Runner:
+    return Runner(FOAM_ENV)
+
+
+def copy_case(src: Path, dst: Path) -> Path:
+    """Copy a case, uncompressing the stock tutorials' .gz files."""
+    shutil.copytree(src, dst)
+    for gz in dst.rglob("*.gz"):
+        target = gz.with_suffix("")
+        if not target.exists():
+            subprocess.run(["gunzip", str(gz)], check=True)
+        else:
+            gz.unlink()
+    return dst
+
+
+@pytest.fixture()
+def stock_fluidised_bed(tmp_path: Path) -> Path:
+    """A copy of the stock twoPhaseEulerFoam RAS fluidisedBed tutorial."""
+    return copy_case(
+        STOCK_TUTORIALS / "multiphase/twoPhaseEulerFoam/RAS/fluidisedBed",
+        tmp_path / "fluidisedBed",
+    )
