@@ -23,6 +23,7 @@ def prepare(foam: Runner, case: Path, end_time: str = "0.001") -> None:
         shutil.copy(case / "0" / f"{name}.orig", case / "0" / name)
     foam(["setFields"], cwd=case, log="log.setFields")
     set_entry(foam, case, "system/controlDict", "endTime", end_time)
+    set_entry(foam, case, "system/controlDict", "writeInterval", end_time)
 
 
 def test_user_library_outside_repo_selected_by_stock_solver(
