@@ -1,0 +1,333 @@
+/*---------------------------------------------------------------------------*\
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+\*---------------------------------------------------------------------------*/
+
+#include "GuCohesion.H"
+#include "mathematicalConstants.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace kineticTheoryModels
+{
+namespace cohesionModels
+{
+    defineTypeNameAndDebug(Gu, 0);
+    addToRunTimeSelectionTable(cohesionModel, Gu, dictionary);
+}
+}
+}
+
+const Foam::Enum
+<
+    Foam::kineticTheoryModels::cohesionModels::Gu::jammingLimitType
+>
+Foam::kineticTheoryModels::cohesionModels::Gu::jammingLimitTypeNames
+({
+    { jammingLimitType::capped, "capped" },
+    { jammingLimitType::unlimited, "unlimited" },
+});
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::scalar Foam::kineticTheoryModels::cohesionModels::Gu::readBounded
+(
+    const word& key,
+    const scalar deflt,
+    const scalar lower,
+    const bool strictLower,
+    const scalar upper
+) const
+{
+    const scalar value = coeffs_.getOrDefault<scalar>(key, deflt);
+
+    const bool ok =
+        (strictLower ? value > lower : value >= lower) && value <= upper;
+
+    if (!ok)
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "Entry '" << key << "' = " << value << " in "
+            << coeffs_.name() << " is out of range: valid is "
+            << key << (strictLower ? " > " : " >= ") << lower;
+        if (upper < GREAT)
+        {
+            FatalIOError<< " and " << key << " <= " << upper;
+        }
+        FatalIOError<< exit(FatalIOError);
+    }
+
+    return value;
+}
+
+
+void Foam::kineticTheoryModels::cohesionModels::Gu::readCoeffs()
+{
+    const bool hasBond = coeffs_.found("N_Bo");
+    const bool hasFmax = coeffs_.found("Fmax");
+
+    if (hasBond == hasFmax)
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "Give exactly one of 'N_Bo' (Bond number, >= 0) or 'Fmax'"
+            << " (maximum cohesive force [N], >= 0) in " << coeffs_.name()
+            << (hasBond ? "; both are given" : "; neither is given")
+            << exit(FatalIOError);
+    }
+
+    useBond_ = hasBond;
+    if (useBond_)
+    {
+        NBo_ = readBounded("N_Bo", 0, 0, false);
+    }
+    else
+    {
+        Fmax_.value() = readBounded("Fmax", 0, 0, false);
+    }
+
+    alphaCoh1_ = readBounded("alphaCoh1", 3e-3, 0, false);
+    alphaCoh2_ = readBounded("alphaCoh2", 3e-3, 0, false);
+    alphaCoh3_ = readBounded("alphaCoh3", 1, 0, false);
+    aW_ = readBounded("aW", 1, 0, true);
+    alphaC_.value() = readBounded("alphaC", 0.6, 0, true, alphaMax_.value());
+    alphaA_.value() = readBounded("alphaA", 0.5, 0, true);
+    if (!(alphaA_.value() < alphaC_.value()))
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "Entry 'alphaA' = " << alphaA_.value() << " in "
+            << coeffs_.name() << " is out of range: valid is"
+            << " 0 < alphaA < alphaC (alphaC = " << alphaC_.value()
+            << ", alphaMax = " << alphaMax_.value() << ')'
+            << exit(FatalIOError);
+    }
+    delta_.value() = readBounded("delta", 1e-6, 0, true, 0.1);
+    gammaDotSmall_.value() = readBounded("gammaDotSmall", 1e-6, 0, true);
+
+    fPhiCoeffs_ = coeffs_.getOrDefault<FixedList<scalar, 4>>
+    (
+        "fPhiCoeffs",
+        FixedList<scalar, 4>({5e-4, 4.8e-3, -2.15e-2, 2.49e-2})
+    );
+
+    lambertW_ = lambertW::methodNames.getOrDefault
+    (
+        "lambertW", coeffs_, lambertW::method::winitzki
+    );
+    jammingLimit_ = jammingLimitTypeNames.getOrDefault
+    (
+        "jammingLimit", coeffs_, jammingLimitType::capped
+    );
+    shearStress_ = shearStressTypeNames.getOrDefault
+    (
+        "shearStress", coeffs_, shearStressType::kinetic
+    );
+    scaleBulkViscosity_ = coeffs_.getOrDefault<bool>
+    (
+        "scaleBulkViscosity", false
+    );
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::kineticTheoryModels::cohesionModels::Gu::fPhi
+(
+    const volScalarField& alpha
+) const
+{
+    // Horner form of c1 e + c2 e^2 + c3 e^3 + c4 e^4
+    const FixedList<scalar, 4>& c = fPhiCoeffs_;
+    return alpha*(c[0] + alpha*(c[1] + alpha*(c[2] + alpha*c[3])));
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::kineticTheoryModels::cohesionModels::Gu::jamFactor
+(
+    const volScalarField& alpha
+) const
+{
+    if (jammingLimit_ == jammingLimitType::capped)
+    {
+        return pos(alphaC_ - alpha);
+    }
+
+    return pos0(alpha + GREAT);
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::kineticTheoryModels::cohesionModels::Gu::distanceToJam
+(
+    const volScalarField& alpha
+) const
+{
+    return max(alphaC_ - alpha, delta_);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::kineticTheoryModels::cohesionModels::Gu::Gu
+(
+    const dictionary& dict,
+    const dimensionedScalar& alphaMax
+)
+:
+    cohesionModel(dict, alphaMax),
+    coeffs_(dict.optionalSubDict(typeName + "Coeffs")),
+    useBond_(true),
+    NBo_(0),
+    Fmax_("Fmax", dimForce, Zero),
+    alphaCoh1_(0),
+    alphaCoh2_(0),
+    alphaCoh3_(0),
+    aW_(1),
+    alphaA_("alphaA", dimless, 0.5),
+    alphaC_("alphaC", dimless, 0.6),
+    delta_("delta", dimless, 1e-6),
+    gammaDotSmall_("gammaDotSmall", inv(dimTime), 1e-6),
+    fPhiCoeffs_(Zero),
+    lambertW_(lambertW::method::winitzki),
+    jammingLimit_(jammingLimitType::capped),
+    shearStress_(shearStressType::kinetic),
+    scaleBulkViscosity_(false)
+{
+    readCoeffs();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::tmp<Foam::volScalarField>
+Foam::kineticTheoryModels::cohesionModels::Gu::sigmaC
+(
+    const volScalarField& rho,
+    const volScalarField& d,
+    const dimensionedScalar& magG
+) const
+{
+    if (useBond_)
+    {
+        // F_coh,max/d^2 = N_Bo (rho pi d^3/6) |g| / d^2
+        return (constant::mathematical::pi/6.0*NBo_)*rho*magG*d;
+    }
+
+    return Fmax_/sqr(d);
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::kineticTheoryModels::cohesionModels::Gu::tauYield
+(
+    const volScalarField& alpha,
+    const volScalarField& sigmaC
+) const
+{
+    return sigmaC*max(fPhi(alpha), scalar(0))/distanceToJam(alpha);
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::kineticTheoryModels::cohesionModels::Gu::WbyX
+(
+    const volScalarField& Theta,
+    const volScalarField& rho,
+    const volScalarField& tauY
+) const
+{
+    // Where tau_y = 0 (no cohesion) x is huge and W(x)/x -> 0; the product
+    // tau_y W(x)/x is then exactly 0.
+    const dimensionedScalar tauSmall("tauSmall", dimPressure, VSMALL);
+    const volScalarField x("x", aW_*rho*Theta/max(tauY, tauSmall));
+
+    return lambertW::WbyX(x, lambertW_);
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::kineticTheoryModels::cohesionModels::Gu::viscosity
+(
+    const volScalarField& tauY,
+    const volScalarField& WbyX,
+    const volScalarField& gammaDot
+) const
+{
+    return tauY*WbyX/max(gammaDot, gammaDotSmall_);
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::kineticTheoryModels::cohesionModels::Gu::pTensile
+(
+    const volScalarField& alpha,
+    const volScalarField& sigmaC
+) const
+{
+    return (-alphaCoh1_)*sigmaC*sqr(alpha)*jamFactor(alpha);
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::kineticTheoryModels::cohesionModels::Gu::pForceChain
+(
+    const volScalarField& alpha,
+    const volScalarField& sigmaC
+) const
+{
+    return
+        alphaCoh2_*sigmaC*sqr(max(alpha - alphaA_, scalar(0)))
+       /distanceToJam(alpha)
+       *jamFactor(alpha);
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::kineticTheoryModels::cohesionModels::Gu::pressurePrime
+(
+    const volScalarField& alpha,
+    const volScalarField& sigmaC
+) const
+{
+    // q = (eps_s - eps_a)_+/max(eps_c - eps_s, delta).  Off the bound the
+    // derivative of the force-chain term is q(2 + q); on it (denominator held
+    // at delta) it is 2 q.  'free' switches between the two.
+    const volScalarField q
+    (
+        "q",
+        max(alpha - alphaA_, scalar(0))/distanceToJam(alpha)
+    );
+    const volScalarField free("free", pos(alphaC_ - alpha - delta_));
+
+    return
+        sigmaC
+       *(
+          - 2*alphaCoh1_*alpha
+          + alphaCoh2_*q*(2 + free*q)
+        )
+       *jamFactor(alpha);
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::kineticTheoryModels::cohesionModels::Gu::dissipationCoeff
+(
+    const volScalarField& tauY,
+    const volScalarField& WbyX,
+    const volScalarField& d
+) const
+{
+    return alphaCoh3_*tauY*WbyX/d;
+}
+
+
+bool Foam::kineticTheoryModels::cohesionModels::Gu::read()
+{
+    readCoeffs();
+    return true;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,282 @@
+/*---------------------------------------------------------------------------*\
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+-------------------------------------------------------------------------------
+Class
+    Foam::kineticTheoryModels::cohesionModels::Gu
+
+Description
+    Cohesive rheology of Gu, Ozel, Kolehmainen & Sundaresan (2019), as used
+    by Askarishahi, Salehi & Radl (2022) for Geldart A/C powders.
+
+    Notation: eps_s solids fraction, Theta granular temperature, rho_s and
+    d_p particle density and diameter, gammaDot = sqrt(2 S:S), S = dev(D).
+
+    Cohesive stress scale (F_coh,max = N_Bo m_p |g|, m_p = rho_s pi d_p^3/6):
+    \f[
+        sigma_c = F_{coh,max}/d_p^2 = (\pi/6) N_{Bo} \rho_s |g| d_p
+    \f]
+
+    Yield stress, with f_phi(e) = c1 e + c2 e^2 + c3 e^3 + c4 e^4:
+    \f[
+        tau_y = sigma_c max(f_\phi(eps_s), 0)/max(eps_c - eps_s, delta)
+    \f]
+
+    Agitation ratio and Lambert-W weakening (Foam::lambertW):
+    \f[
+        x = a_w \rho_s \Theta / tau_y,   \qquad  W(x)/x \in (0, 1]
+    \f]
+
+    Cohesive shear viscosity (added to the kinetic one):
+    \f[
+        mu_coh = tau_y (W(x)/x) / max(gammaDot, gammaDot_{small})
+    \f]
+
+    Cohesive pressure, tensile plus force-chain parts:
+    \f[
+        p_coh = - alpha_1 sigma_c eps_s^2
+                + alpha_2 sigma_c (eps_s - eps_a)_+^2 / max(eps_c - eps_s, delta)
+    \f]
+    jammingLimit capped (the study's choice): p_coh = 0 for eps_s >= eps_c;
+    unlimited: the formula is kept beyond eps_c with the bounded denominator.
+
+    Its derivative, q = (eps_s - eps_a)_+/(eps_c - eps_s):
+    \f[
+        dp_coh/deps_s = sigma_c [-2 alpha_1 eps_s + alpha_2 q (2 + q)]
+    \f]
+    Where the denominator is held at delta the derivative of the bounded
+    expression, 2 alpha_2 sigma_c (eps_s - eps_a)/delta, is used (project
+    choice: pPrime is then the exact derivative of the p_coh in use).  The
+    jump of the capped p_coh at eps_c is not differentiated (pPrime = 0 above).
+
+    Cohesive dissipation (a sink in the granular-temperature equation):
+    \f[
+        Gamma_coh = alpha_3 tau_y (W(x)/x) sqrt(Theta) / d_p
+    \f]
+
+    What is published and what is ours: the structure of every closure
+    follows Gu et al. (2019) as restated by a public OpenFOAM kinetic-theory
+    code with a "Gu" cohesion model (the paper itself was not consulted,
+    see shared/spec/cohesive-rheology.md); the f_phi polynomial, the
+    prefactor names and defaults are those of that restatement.  Project
+    choices: the bounds delta and gammaDot_small, the derivative at the
+    bound, W(x)/x at x = 0 and infinity, the implicit linearisation of
+    Gamma_coh (in cohesiveKineticTheoryModel) and every default below.
+
+Usage
+    In RAS/kineticTheoryCoeffs of turbulenceProperties.<phase>:
+    \verbatim
+        cohesionModel   Gu;
+        GuCoeffs
+        {
+            N_Bo            960;      // Bond number (>= 0); or Fmax [N], not both
+            alphaCoh1       3e-3;     // tensile prefactor (>= 0)
+            alphaCoh2       3e-3;     // force-chain prefactor (>= 0)
+            alphaCoh3       1;        // dissipation prefactor (>= 0)
+            aW              1;        // agitation prefactor (> 0)
+            alphaA          0.5;      // force-chain onset eps_a
+            alphaC          0.6;      // jamming eps_c (eps_a < eps_c <= alphaMax)
+            delta           1e-6;     // lower bound of eps_c - eps_s (> 0)
+            gammaDotSmall   1e-6;     // lower bound of gammaDot [1/s] (> 0)
+            fPhiCoeffs      (5e-4 4.8e-3 -2.15e-2 2.49e-2);
+            lambertW        winitzki; // winitzki | exact
+            jammingLimit    capped;   // capped | unlimited
+            shearStress     kinetic;  // kinetic | total  (diagnostic R_tau)
+            scaleBulkViscosity off;   // scale Lun's bulk viscosity too
+        }
+    \endverbatim
+
+    References:
+    \verbatim
+        Gu, Y., Ozel, A., Kolehmainen, J., Sundaresan, S. (2019).
+        Computationally generated constitutive models for particle phase
+        rheology in gas-fluidized suspensions.
+        Journal of Fluid Mechanics 860, 318-349.
+
+        Askarishahi, M., Salehi, M.-S., Radl, S. (2022).
+        Capability of the TFM approach to predict fluidization of cohesive
+        powders. Industrial & Engineering Chemistry Research.
+    \endverbatim
+
+SourceFiles
+    GuCohesion.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef GuCohesion_H
+#define GuCohesion_H
+
+#include "cohesionModel.H"
+#include "lambertW.H"
+#include "FixedList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace kineticTheoryModels
+{
+namespace cohesionModels
+{
+
+class Gu
+:
+    public cohesionModel
+{
+public:
+
+    //- Treatment of the cohesive pressure at and above eps_c
+    enum class jammingLimitType
+    {
+        capped,     //!< p_coh = 0 for eps_s >= eps_c (the study)
+        unlimited   //!< formula kept, eps_c - eps_s bounded by delta
+    };
+
+    static const Enum<jammingLimitType> jammingLimitTypeNames;
+
+
+private:
+
+    // Private Data
+
+        //- GuCoeffs sub-dictionary
+        const dictionary& coeffs_;
+
+        //- Cohesion given as Bond number (true) or as Fmax (false)
+        bool useBond_;
+
+        //- Bond number N_Bo [-]
+        scalar NBo_;
+
+        //- Maximum cohesive force F_coh,max [N]
+        dimensionedScalar Fmax_;
+
+        scalar alphaCoh1_;
+        scalar alphaCoh2_;
+        scalar alphaCoh3_;
+        scalar aW_;
+        dimensionedScalar alphaA_;
+        dimensionedScalar alphaC_;
+        dimensionedScalar delta_;
+        dimensionedScalar gammaDotSmall_;
+        FixedList<scalar, 4> fPhiCoeffs_;
+        lambertW::method lambertW_;
+        jammingLimitType jammingLimit_;
+        shearStressType shearStress_;
+        bool scaleBulkViscosity_;
+
+
+    // Private Member Functions
+
+        //- Read and check every coefficient
+        void readCoeffs();
+
+        //- A scalar entry, fatal unless within [lower, upper]; strict bounds
+        //  exclude the end points
+        scalar readBounded
+        (
+            const word& key,
+            const scalar deflt,
+            const scalar lower,
+            const bool strictLower,
+            const scalar upper = GREAT
+        ) const;
+
+        //- f_phi(eps_s)
+        tmp<volScalarField> fPhi(const volScalarField& alpha) const;
+
+        //- 1 below eps_c when capped, 1 everywhere when unlimited
+        tmp<volScalarField> jamFactor(const volScalarField& alpha) const;
+
+        //- max(eps_c - eps_s, delta)
+        tmp<volScalarField> distanceToJam(const volScalarField& alpha) const;
+
+
+public:
+
+    TypeName("Gu");
+
+    Gu(const dictionary& dict, const dimensionedScalar& alphaMax);
+
+    virtual ~Gu() = default;
+
+
+    // Member Functions
+
+        virtual bool active() const
+        {
+            return true;
+        }
+
+        virtual shearStressType shearStress() const
+        {
+            return shearStress_;
+        }
+
+        virtual bool scaleBulkViscosity() const
+        {
+            return scaleBulkViscosity_;
+        }
+
+        virtual tmp<volScalarField> sigmaC
+        (
+            const volScalarField& rho,
+            const volScalarField& d,
+            const dimensionedScalar& magG
+        ) const;
+
+        virtual tmp<volScalarField> tauYield
+        (
+            const volScalarField& alpha,
+            const volScalarField& sigmaC
+        ) const;
+
+        virtual tmp<volScalarField> WbyX
+        (
+            const volScalarField& Theta,
+            const volScalarField& rho,
+            const volScalarField& tauY
+        ) const;
+
+        virtual tmp<volScalarField> viscosity
+        (
+            const volScalarField& tauY,
+            const volScalarField& WbyX,
+            const volScalarField& gammaDot
+        ) const;
+
+        virtual tmp<volScalarField> pTensile
+        (
+            const volScalarField& alpha,
+            const volScalarField& sigmaC
+        ) const;
+
+        virtual tmp<volScalarField> pForceChain
+        (
+            const volScalarField& alpha,
+            const volScalarField& sigmaC
+        ) const;
+
+        virtual tmp<volScalarField> pressurePrime
+        (
+            const volScalarField& alpha,
+            const volScalarField& sigmaC
+        ) const;
+
+        virtual tmp<volScalarField> dissipationCoeff
+        (
+            const volScalarField& tauY,
+            const volScalarField& WbyX,
+            const volScalarField& d
+        ) const;
+
+        virtual bool read();
+};
+
+
+} // End namespace cohesionModels
+} // End namespace kineticTheoryModels
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

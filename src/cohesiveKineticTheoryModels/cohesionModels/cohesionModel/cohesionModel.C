@@ -1,0 +1,82 @@
+/*---------------------------------------------------------------------------*\
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+\*---------------------------------------------------------------------------*/
+
+#include "cohesionModel.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace kineticTheoryModels
+{
+    defineTypeNameAndDebug(cohesionModel, 0);
+    defineRunTimeSelectionTable(cohesionModel, dictionary);
+}
+}
+
+const Foam::Enum<Foam::kineticTheoryModels::cohesionModel::shearStressType>
+Foam::kineticTheoryModels::cohesionModel::shearStressTypeNames
+({
+    { shearStressType::kinetic, "kinetic" },
+    { shearStressType::total, "total" },
+});
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::kineticTheoryModels::cohesionModel::cohesionModel
+(
+    const dictionary& dict,
+    const dimensionedScalar& alphaMax
+)
+:
+    dict_(dict),
+    alphaMax_(alphaMax)
+{}
+
+
+// * * * * * * * * * * * * * * * * * Selector  * * * * * * * * * * * * * * * //
+
+Foam::autoPtr<Foam::kineticTheoryModels::cohesionModel>
+Foam::kineticTheoryModels::cohesionModel::New
+(
+    const dictionary& dict,
+    const dimensionedScalar& alphaMax
+)
+{
+    const word modelType(dict.getOrDefault<word>("cohesionModel", "none"));
+
+    Info<< "Selecting cohesionModel " << modelType << endl;
+
+    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
+
+    if (!cstrIter.found())
+    {
+        FatalIOErrorInLookup
+        (
+            dict,
+            "cohesionModel",
+            modelType,
+            *dictionaryConstructorTablePtr_
+        ) << exit(FatalIOError);
+    }
+
+    return autoPtr<cohesionModel>(cstrIter()(dict, alphaMax));
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::tmp<Foam::volScalarField>
+Foam::kineticTheoryModels::cohesionModel::pressure
+(
+    const volScalarField& alpha,
+    const volScalarField& sigmaC
+) const
+{
+    return pTensile(alpha, sigmaC) + pForceChain(alpha, sigmaC);
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,373 @@
+/*---------------------------------------------------------------------------*\
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+\*---------------------------------------------------------------------------*/
+
+#include "cohesivePhaseFunctionObject.H"
+#include "uniformDimensionedFields.H"
+#include "OSspecific.H"
+
+// * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
+
+Foam::word Foam::functionObjects::cohesivePhaseFunctionObject::fieldName
+(
+    const dictionary& dict,
+    const word& key
+) const
+{
+    return dict.lookupOrDefault<word>(key, IOobject::groupName(key, phaseName_));
+}
+
+
+Foam::scalar
+Foam::functionObjects::cohesivePhaseFunctionObject::readScalarInRange
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt,
+    const scalar minValue,
+    const scalar maxValue
+) const
+{
+    const scalar value = dict.lookupOrDefault<scalar>(key, deflt);
+
+    if (!(value >= minValue && value <= maxValue))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry " << key << " = " << value << " of " << type()
+            << " '" << name() << "' is out of range: valid range is ["
+            << minValue << ", " << maxValue << "]"
+            << exit(FatalIOError);
+    }
+
+    return value;
+}
+
+
+Foam::label
+Foam::functionObjects::cohesivePhaseFunctionObject::readLabelInRange
+(
+    const dictionary& dict,
+    const word& key,
+    const label deflt,
+    const label minValue,
+    const label maxValue
+) const
+{
+    const label value = dict.lookupOrDefault<label>(key, deflt);
+
+    if (value < minValue || value > maxValue)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry " << key << " = " << value << " of " << type()
+            << " '" << name() << "' is out of range: valid range is ["
+            << minValue << ", " << maxValue << "]"
+            << exit(FatalIOError);
+    }
+
+    return value;
+}
+
+
+bool Foam::functionObjects::cohesivePhaseFunctionObject::sampleNow()
+{
+    const Time& runTime = time();
+    const scalar t = runTime.value();
+    const scalar tol = 0.5*runTime.deltaTValue()*1e-6;
+
+    if (t < timeStart_ - tol || t > timeEnd_ + tol)
+    {
+        return false;
+    }
+
+    if (runTime.timeIndex() == lastSampleIndex_ && !postProcess)
+    {
+        return false;
+    }
+
+    lastSampleIndex_ = runTime.timeIndex();
+    return true;
+}
+
+
+bool Foam::functionObjects::cohesivePhaseFunctionObject::restartAllowed() const
+{
+    return !postProcess && !restartOnRestart_;
+}
+
+
+bool Foam::functionObjects::cohesivePhaseFunctionObject::stateWriteTime() const
+{
+    return time().writeTime();
+}
+
+
+Foam::fileName
+Foam::functionObjects::cohesivePhaseFunctionObject::outputDir() const
+{
+    return
+        time().globalPath()/functionObject::outputPrefix/name()
+       /time().timeName(time().startTime().value());
+}
+
+
+void Foam::functionObjects::cohesivePhaseFunctionObject::writeSeries
+(
+    const word& fName,
+    const string& header,
+    const UList<scalar>& values
+)
+{
+    if (!Pstream::master())
+    {
+        return;
+    }
+
+    if (!seriesPtr_.valid())
+    {
+        seriesPtr_ = newFile(fName, header);
+    }
+
+    OFstream& os = seriesPtr_();
+    os  << time().timeName();
+    for (const scalar v : values)
+    {
+        os  << ' ' << v;
+    }
+    os  << endl;
+}
+
+
+Foam::autoPtr<Foam::OFstream>
+Foam::functionObjects::cohesivePhaseFunctionObject::newFile
+(
+    const word& fName,
+    const string& header
+) const
+{
+    autoPtr<OFstream> osPtr;
+
+    if (Pstream::master())
+    {
+        const fileName dir(outputDir());
+        mkDir(dir);
+        osPtr.reset(new OFstream(dir/fName));
+        osPtr().precision(writePrecision_);
+        osPtr() << "# " << header.c_str() << nl;
+    }
+
+    return osPtr;
+}
+
+
+void Foam::functionObjects::cohesivePhaseFunctionObject::writeStateField
+(
+    const regIOobject& field
+) const
+{
+    const unsigned int oldPrecision = IOstream::defaultPrecision(17);
+    field.write();
+    IOstream::defaultPrecision(oldPrecision);
+}
+
+
+Foam::vector
+Foam::functionObjects::cohesivePhaseFunctionObject::upDirection() const
+{
+    vector up(Zero);
+
+    if (dict_.readIfPresent("upDirection", up))
+    {
+        // Given
+    }
+    else if (foundObject<uniformDimensionedVectorField>("g"))
+    {
+        up = -lookupObject<uniformDimensionedVectorField>("g").value();
+    }
+    else
+    {
+        IOobject gIO
+        (
+            "g",
+            time().constant(),
+            mesh_,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        );
+
+        if (gIO.typeHeaderOk<uniformDimensionedVectorField>(true))
+        {
+            up = -uniformDimensionedVectorField(gIO).value();
+        }
+    }
+
+    if (mag(up) < VSMALL)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Entry upDirection of " << type() << " '" << name()
+            << "': no gravity g found (constant/g) and no non-zero"
+            << " upDirection given"
+            << exit(FatalIOError);
+    }
+
+    return up/mag(up);
+}
+
+
+void Foam::functionObjects::cohesivePhaseFunctionObject::reduceList
+(
+    scalarList& values
+)
+{
+    Pstream::listCombineGather(values, plusEqOp<scalar>());
+    Pstream::listCombineScatter(values);
+}
+
+
+void Foam::functionObjects::cohesivePhaseFunctionObject::writeHistogram
+(
+    Ostream& os,
+    const scalarList& upperEdges,
+    const scalarList& counts
+)
+{
+    const scalar total = sum(counts);
+    scalar cumulative = 0;
+
+    forAll(counts, bini)
+    {
+        cumulative += counts[bini];
+        os  << upperEdges[bini] << ' ' << counts[bini] << ' '
+            << (total > 0 ? cumulative/total : 0) << nl;
+    }
+    os.flush();
+}
+
+
+void Foam::functionObjects::cohesivePhaseFunctionObject::readRtauEntries
+(
+    const dictionary& dict
+)
+{
+    RtauName_ = fieldName(dict, "Rtau");
+
+    const bool haveShear = dict.readIfPresent("tauShear", tauShearName_);
+    const bool haveYield = dict.readIfPresent("tauYield", tauYieldName_);
+
+    if (haveShear != haveYield)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry " << (haveShear ? "tauYield" : "tauShear") << " of "
+            << type() << " '" << name() << "' is missing: give both"
+            << " tauShear and tauYield, or neither (then " << RtauName_
+            << " is used)"
+            << exit(FatalIOError);
+    }
+    if (!haveShear)
+    {
+        tauShearName_.clear();
+        tauYieldName_.clear();
+    }
+}
+
+
+Foam::tmp<Foam::volScalarField::Internal>
+Foam::functionObjects::cohesivePhaseFunctionObject::Rtau() const
+{
+    if (tauShearName_.empty())
+    {
+        return getField<scalar>(RtauName_, "Rtau");
+    }
+
+    tmp<volScalarField::Internal> tshear
+    (
+        getField<scalar>(tauShearName_, "tauShear")
+    );
+    tmp<volScalarField::Internal> tyield
+    (
+        getField<scalar>(tauYieldName_, "tauYield")
+    );
+
+    // tau_yield <= 0 (no cohesion): a ratio beyond any bin (overflow)
+    const dimensionedScalar tauSmall("tauSmall", tyield().dimensions(), VSMALL);
+
+    return
+        tshear()/max(tyield(), tauSmall)
+      + pos0(tauSmall - tyield())
+       *dimensionedScalar("large", tshear().dimensions()/tauSmall.dimensions(), GREAT);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::functionObjects::cohesivePhaseFunctionObject::cohesivePhaseFunctionObject
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    fvMeshFunctionObject(name, runTime, dict),
+    dict_(dict),
+    phaseName_("particles"),
+    alphaName_(),
+    timeStart_(0),
+    timeEnd_(GREAT),
+    restartOnRestart_(false),
+    writePrecision_(12),
+    nSamples_(0),
+    lastSampleIndex_(-1),
+    seriesPtr_()
+{
+    cohesivePhaseFunctionObject::read(dict);
+}
+
+
+// * * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * //
+
+bool Foam::functionObjects::cohesivePhaseFunctionObject::read
+(
+    const dictionary& dict
+)
+{
+    fvMeshFunctionObject::read(dict);
+
+    dict_ = dict;
+    phaseName_ = dict.lookupOrDefault<word>("phase", "particles");
+    alphaName_ = fieldName(dict, "alpha");
+
+    // Unknown phase: during a run the phase fraction must be registered
+    if
+    (
+        !postProcess
+     && !dict.found("alpha")
+     && !foundObject<volScalarField>(alphaName_)
+    )
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry phase = " << phaseName_ << " of " << type() << " '"
+            << this->name() << "': no phase fraction field " << alphaName_
+            << " in the mesh registry (unknown phase)"
+            << exit(FatalIOError);
+    }
+
+    timeStart_ = dict.lookupOrDefault<scalar>("timeStart", 0);
+    timeEnd_ = dict.lookupOrDefault<scalar>("timeEnd", GREAT);
+
+    if (timeStart_ > timeEnd_)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry timeStart = " << timeStart_ << " of " << type() << " '"
+            << this->name() << "' is after timeEnd = " << timeEnd_
+            << ": valid range is timeStart <= timeEnd"
+            << exit(FatalIOError);
+    }
+
+    restartOnRestart_ = dict.lookupOrDefault<bool>("restartOnRestart", false);
+    writePrecision_ = readLabelInRange(dict, "writePrecision", 12, 1, 17);
+
+    return true;
+}
+
+
+// ************************************************************************* //

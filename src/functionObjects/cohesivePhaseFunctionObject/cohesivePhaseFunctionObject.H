@@ -1,0 +1,264 @@
+/*---------------------------------------------------------------------------*\
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+-------------------------------------------------------------------------------
+Class
+    Foam::functionObjects::cohesivePhaseFunctionObject
+
+Description
+    Abstract base of the cohesiveFoam statistics function objects
+    (shearYieldRatio, solidsVelocityVariance, granularTemperatureAverage,
+    bedStatistics, fluidizationRegime).  It holds what they share:
+
+    - the phase (entry \c phase, default \c particles) and the field names
+      derived from it (\c alpha.<phase>, \c U.<phase>, ...), each overridable
+      by its own entry;
+    - the sampling window [\c timeStart, \c timeEnd]: every execute() with the
+      time in the window is one sample; all samples weigh the same (with a
+      fixed time step this is the time average; with postProcess it is the
+      average over the selected saved times);
+    - field access: a field is taken from the mesh registry; when it is not
+      there (postProcess on saved times, fields not pre-loaded) its internal
+      field is read from the current time directory (without boundary
+      conditions, so no solver library is needed).  A field found in neither
+      is a FatalIOError naming the entry that gave the field name;
+    - output files under postProcessing/<name>/<startTime>/ (master only):
+      a time series appended at each sample and snapshot files rewritten at
+      write times and at the end;
+    - restart: scalars and histograms are kept in the function-object state
+      (<time>/uniform/functionObjects/functionObjectProperties, written with
+      16 digits at write times), per-cell accumulators as fields written to
+      the time directories at write times with 17 digits, so that a run
+      0 -> T and a run 0 -> T/2 -> T accumulate the same statistics.  The
+      state is read on construction unless \c restartOnRestart is true or
+      the object runs in postProcess mode (which always starts afresh over
+      the selected times).
+
+    All reductions are global (gSum, reduce, listCombineGather), so serial
+    and decomposed runs give the same statistics up to round-off.
+
+    Common entries:
+    \table
+        Property        | Description                   | Required | Default
+        phase           | dispersed phase name          | no  | particles
+        alpha           | solids volume fraction field  | no  | alpha.<phase>
+        timeStart       | first sampled time            | no  | 0
+        timeEnd         | last sampled time             | no  | GREAT
+        restartOnRestart| discard the stored state      | no  | false
+        writePrecision  | digits of the .dat files      | no  | 12
+    \endtable
+
+    Reference:
+    \verbatim
+        Askarishahi, M., Salehi, M.-S., Radl, S. (2022).
+        Capability of the TFM approach to predict fluidization of cohesive
+        powders. Industrial & Engineering Chemistry Research.
+    \endverbatim
+
+SourceFiles
+    cohesivePhaseFunctionObject.C
+    cohesivePhaseFunctionObjectTemplates.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef functionObjects_cohesivePhaseFunctionObject_H
+#define functionObjects_cohesivePhaseFunctionObject_H
+
+#include "fvMeshFunctionObject.H"
+#include "volFields.H"
+#include "OFstream.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+
+/*---------------------------------------------------------------------------*\
+                 Class cohesivePhaseFunctionObject Declaration
+\*---------------------------------------------------------------------------*/
+
+class cohesivePhaseFunctionObject
+:
+    public fvMeshFunctionObject
+{
+protected:
+
+    // Protected Data
+
+        //- Copy of the configuration (for error messages)
+        dictionary dict_;
+
+        //- Dispersed phase name
+        word phaseName_;
+
+        //- Solids volume fraction field name
+        word alphaName_;
+
+        //- Sampling window
+        scalar timeStart_;
+        scalar timeEnd_;
+
+        //- Discard a stored state on construction
+        bool restartOnRestart_;
+
+        //- Digits of the .dat files
+        label writePrecision_;
+
+        //- Number of samples accumulated so far
+        scalar nSamples_;
+
+        //- Time index of the last sample (no double sampling)
+        label lastSampleIndex_;
+
+        //- Name of the R_tau field
+        word RtauName_;
+
+        //- Names of tau_shear and tau_yield (both empty: use RtauName_)
+        word tauShearName_;
+        word tauYieldName_;
+
+        //- Time series file (master only, opened at the first sample)
+        autoPtr<OFstream> seriesPtr_;
+
+
+    // Protected Member Functions
+
+        //- Field name from entry \p key, default \p base + "." + phase
+        word fieldName(const dictionary& dict, const word& key) const;
+
+        //- Read a scalar entry in [minValue, maxValue], else FatalIOError
+        scalar readScalarInRange
+        (
+            const dictionary& dict,
+            const word& key,
+            const scalar deflt,
+            const scalar minValue,
+            const scalar maxValue
+        ) const;
+
+        //- Read a label entry in [minValue, maxValue], else FatalIOError
+        label readLabelInRange
+        (
+            const dictionary& dict,
+            const word& key,
+            const label deflt,
+            const label minValue,
+            const label maxValue
+        ) const;
+
+        //- Is the field in the registry or in the current time directory?
+        template<class Type>
+        bool foundField(const word& name) const;
+
+        //- The internal field of \p name from the registry or from disk;
+        //  FatalIOError naming \p entry when not found
+        template<class Type>
+        tmp<DimensionedField<Type, volMesh>> getField
+        (
+            const word& name,
+            const word& entry
+        ) const;
+
+        //- Read the entries Rtau, tauShear, tauYield
+        void readRtauEntries(const dictionary& dict);
+
+        //- R_tau of the current time: the field Rtau, or tauShear/tauYield
+        //  when both are given (tauYield <= 0 gives GREAT)
+        tmp<volScalarField::Internal> Rtau() const;
+
+        //- Is this execute() a sample?  Also updates lastSampleIndex_
+        bool sampleNow();
+
+        //- Restart from a stored state?
+        bool restartAllowed() const;
+
+        //- Is this a time at which the state/snapshots are written?
+        bool stateWriteTime() const;
+
+        //- The output directory postProcessing/<name>/<startTime>
+        fileName outputDir() const;
+
+        //- Append a line to the time series (opened with \p header first)
+        //  Master only; \p values are written after the time
+        void writeSeries
+        (
+            const word& fName,
+            const string& header,
+            const UList<scalar>& values
+        );
+
+        //- New snapshot file (master only, else null)
+        autoPtr<OFstream> newFile
+        (
+            const word& fName,
+            const string& header
+        ) const;
+
+        //- Make a zero-initialised, unregistered-for-auto-write state field;
+        //  read back from the start time when restarting and present
+        template<class Type>
+        tmp<GeometricField<Type, fvPatchField, volMesh>> newStateField
+        (
+            const word& name,
+            const dimensionSet& dims
+        ) const;
+
+        //- Write a state field with 17 significant digits
+        void writeStateField(const regIOobject& field) const;
+
+        //- Unit vector against gravity (from g, or entry \c upDirection)
+        vector upDirection() const;
+
+        //- Bin counts reduced over processors
+        static void reduceList(scalarList& values);
+
+        //- Write a histogram: upper edge, count, cumulative fraction
+        static void writeHistogram
+        (
+            Ostream& os,
+            const scalarList& upperEdges,
+            const scalarList& counts
+        );
+
+
+public:
+
+    // Constructors
+
+        //- Construct from Time and dictionary
+        cohesivePhaseFunctionObject
+        (
+            const word& name,
+            const Time& runTime,
+            const dictionary& dict
+        );
+
+
+    //- Destructor
+    virtual ~cohesivePhaseFunctionObject() = default;
+
+
+    // Member Functions
+
+        //- Read the common entries
+        virtual bool read(const dictionary& dict);
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace functionObjects
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "cohesivePhaseFunctionObjectTemplates.C"
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,122 @@
+/*---------------------------------------------------------------------------*\
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+\*---------------------------------------------------------------------------*/
+
+#include "granularTemperatureAverage.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(granularTemperatureAverage, 0);
+    addToRunTimeSelectionTable
+    (
+        functionObject,
+        granularTemperatureAverage,
+        dictionary
+    );
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::functionObjects::granularTemperatureAverage::granularTemperatureAverage
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    cohesivePhaseFunctionObject(name, runTime, dict),
+    sumAlphaThetaV_(0),
+    sumAlphaV_(0)
+{
+    read(dict);
+
+    if (restartAllowed() && foundProperty("sumAlphaV"))
+    {
+        sumAlphaThetaV_ = getProperty<scalar>("sumAlphaThetaV");
+        sumAlphaV_ = getProperty<scalar>("sumAlphaV");
+        nSamples_ = getProperty<scalar>("nSamples");
+
+        Info<< "    " << this->name() << ": restarting with "
+            << nSamples_ << " samples, <Theta> = " << ThetaMean() << endl;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * //
+
+bool Foam::functionObjects::granularTemperatureAverage::read
+(
+    const dictionary& dict
+)
+{
+    cohesivePhaseFunctionObject::read(dict);
+
+    ThetaName_ = fieldName(dict, "Theta");
+
+    return true;
+}
+
+
+bool Foam::functionObjects::granularTemperatureAverage::execute()
+{
+    if (!sampleNow())
+    {
+        return true;
+    }
+
+    const tmp<volScalarField::Internal> talpha
+    (
+        getField<scalar>(alphaName_, "phase")
+    );
+    const tmp<volScalarField::Internal> tTheta
+    (
+        getField<scalar>(ThetaName_, "Theta")
+    );
+
+    const scalarField alphaV(talpha().field()*mesh_.V().field());
+
+    const scalar sumAlphaThetaV = gSum(alphaV*tTheta().field());
+    const scalar sumAlphaV = gSum(alphaV);
+
+    sumAlphaThetaV_ += sumAlphaThetaV;
+    sumAlphaV_ += sumAlphaV;
+    nSamples_ += 1;
+
+    const scalar instant =
+        sumAlphaV > VSMALL ? sumAlphaThetaV/sumAlphaV : 0;
+
+    Log << type() << ' ' << name() << ": <Theta> = " << ThetaMean()
+        << " (instantaneous " << instant << ")" << endl;
+
+    writeSeries
+    (
+        "Theta.dat",
+        "time Theta_instant Theta_mean",
+        scalarList({instant, ThetaMean()})
+    );
+
+    return true;
+}
+
+
+bool Foam::functionObjects::granularTemperatureAverage::write()
+{
+    if (stateWriteTime())
+    {
+        setProperty("sumAlphaThetaV", sumAlphaThetaV_);
+        setProperty("sumAlphaV", sumAlphaV_);
+        setProperty("nSamples", nSamples_);
+    }
+
+    return true;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,129 @@
+/*---------------------------------------------------------------------------*\
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+-------------------------------------------------------------------------------
+Class
+    Foam::functionObjects::granularTemperatureAverage
+
+Group
+    grpCohesiveFunctionObjects
+
+Description
+    Micromixing measure of Askarishahi, Salehi & Radl (2022): the
+    solids-volume-fraction-weighted mean granular temperature over cells and
+    sampled times,
+
+        <Theta> = sum_t sum_cells(eps_s Theta V) / sum_t sum_cells(eps_s V)
+
+    The cell sums are weighted by the cell volume V as well as by eps_s
+    (i.e. the weight is the solids volume of the cell), so the result does
+    not depend on the mesh grading.  Each sample also gives the
+    instantaneous value
+
+        Theta_instant = sum_cells(eps_s Theta V) / sum_cells(eps_s V)
+
+    written with the running mean to Theta.dat
+    (\c # time Theta_instant Theta_mean).  All cells count (the eps_s
+    weight makes the freeboard negligible).
+
+    Restart: both running sums and the sample count are kept in the
+    function-object state.
+
+Usage
+    \verbatim
+    granularTemperatureAverage
+    {
+        type        granularTemperatureAverage;
+        libs        ("libcohesiveFunctionObjects.so");
+        phase       particles;
+        Theta       Theta.particles;    // default Theta.<phase>
+        timeStart   0;
+    }
+    \endverbatim
+
+SourceFiles
+    granularTemperatureAverage.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef functionObjects_granularTemperatureAverage_H
+#define functionObjects_granularTemperatureAverage_H
+
+#include "cohesivePhaseFunctionObject.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+
+/*---------------------------------------------------------------------------*\
+                  Class granularTemperatureAverage Declaration
+\*---------------------------------------------------------------------------*/
+
+class granularTemperatureAverage
+:
+    public cohesivePhaseFunctionObject
+{
+    // Private Data
+
+        //- Granular temperature field name
+        word ThetaName_;
+
+        //- sum_t sum_cells(eps_s Theta V)
+        scalar sumAlphaThetaV_;
+
+        //- sum_t sum_cells(eps_s V)
+        scalar sumAlphaV_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("granularTemperatureAverage");
+
+
+    // Constructors
+
+        //- Construct from Time and dictionary
+        granularTemperatureAverage
+        (
+            const word& name,
+            const Time& runTime,
+            const dictionary& dict
+        );
+
+
+    //- Destructor
+    virtual ~granularTemperatureAverage() = default;
+
+
+    // Member Functions
+
+        //- The running mean
+        scalar ThetaMean() const
+        {
+            return sumAlphaV_ > VSMALL ? sumAlphaThetaV_/sumAlphaV_ : 0;
+        }
+
+        //- Read the settings
+        virtual bool read(const dictionary& dict);
+
+        //- Sample
+        virtual bool execute();
+
+        //- Store the state at write times
+        virtual bool write();
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace functionObjects
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
