@@ -1,9 +1,180 @@
-"""Command-line entry point ``cohesivefoam``."""
+"""Command-line entry point ``cohesivefoam``.
+
+cohesivefoam regime-map --nbo 48,960,3840 --alpha-coh1 0.01,0.05 --u-ratio 5
+cohesivefoam plot regimeMap
+cohesivefoam summary regimeMap/NBo960_aCoh0.05_u5
+"""
 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
+from pathlib import Path
+
+from cohesivefoam.study import DEFAULT_TEMPLATE, PARAMETERS_FILE, StudyError
+
+
+def _values(text: str) -> list[float]:
+    from cohesivefoam.study import parse_values
+
+    try:
+        return parse_values(text)
+    except StudyError as err:
+        raise argparse.ArgumentTypeError(str(err)) from None
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be >= 1, got {value}")
+    return value
+
+
+def _regime_map_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "regime-map",
+        help="run a (N_Bo, alpha_coh,1, u/u_mf) sweep and classify every point",
+        description="Clone one case per point, run them concurrently (resumable: "
+        "rerun the same command to continue), classify each point and write "
+        "regime-map.csv and regime-map.json. Values: comma-separated numbers "
+        "or ranges start:stop:count[:log].",
+    )
+    p.add_argument(
+        "--nbo", type=_values, required=True, help="N_Bo values, e.g. 48,960,3840"
+    )
+    p.add_argument(
+        "--alpha-coh1",
+        type=_values,
+        required=True,
+        help="alpha_coh,1 values, e.g. 0,0.01,0.05 or 1e-2:10:4:log",
+    )
+    p.add_argument(
+        "--u-ratio", type=_values, default=[5.0], help="u/u_mf values (default 5)"
+    )
+    p.add_argument(
+        "--template",
+        type=Path,
+        default=DEFAULT_TEMPLATE,
+        help=f"template case (default {DEFAULT_TEMPLATE})",
+    )
+    p.add_argument(
+        "--parameters-file",
+        default=PARAMETERS_FILE,
+        help=f"template file with N_Bo, alphaCoh1, uByUmf (default {PARAMETERS_FILE})",
+    )
+    p.add_argument(
+        "--end-time",
+        type=float,
+        help="endTime of every point (default: the template's)",
+    )
+    p.add_argument(
+        "--average-from",
+        type=float,
+        help="averaging window start for the classification (default: all samples)",
+    )
+    p.add_argument(
+        "--study-dir",
+        type=Path,
+        default=Path("regimeMap"),
+        help="study directory (default regimeMap)",
+    )
+    p.add_argument(
+        "--max-parallel",
+        type=_positive_int,
+        help="points run at once (default: cores / ranks; with --slurm: all)",
+    )
+    p.add_argument(
+        "--ranks", type=_positive_int, default=1, help="MPI ranks per point (default 1)"
+    )
+    p.add_argument(
+        "--retry-failed",
+        action="store_true",
+        help="run failed points again (default: keep them failed)",
+    )
+    p.add_argument(
+        "--progress",
+        choices=("auto", "live", "plain"),
+        default="auto",
+        help="live display (terminal) or one line per event (default: auto)",
+    )
+    p.add_argument("--slurm", action="store_true", help="submit each point with sbatch")
+    p.add_argument("--partition", help="Slurm partition (--slurm)")
+    p.add_argument(
+        "--time", dest="time_limit", help="Slurm time limit, e.g. 12:00:00 (--slurm)"
+    )
+    p.add_argument(
+        "--sbatch-arg",
+        action="append",
+        default=[],
+        help="extra sbatch argument (repeatable, --slurm)",
+    )
+    th = p.add_argument_group(
+        "classifier thresholds (used when a case has no regime.dat)"
+    )
+    from cohesivefoam.regimes import Thresholds
+
+    for name, value in Thresholds().as_dict().items():
+        th.add_argument(
+            f"--{name.replace('_', '-')}",
+            dest=f"th_{name}",
+            type=float,
+            default=value,
+            help=f"(default {value:g})",
+        )
+
+
+def _run_regime_map(args: argparse.Namespace) -> int:
+    from cohesivefoam.regimes import Thresholds
+    from cohesivefoam.runner import RunOptions, SlurmOptions, StudySettings, run_study
+    from cohesivefoam.study import make_points
+
+    thresholds = Thresholds(
+        **{k[3:]: v for k, v in vars(args).items() if k.startswith("th_")}
+    )
+    settings = StudySettings(
+        template=args.template,
+        study_dir=args.study_dir,
+        points=make_points(args.nbo, args.alpha_coh1, args.u_ratio),
+        end_time=args.end_time,
+        average_from=args.average_from,
+        parameters_file=args.parameters_file,
+        thresholds=thresholds,
+    )
+    slurm = (
+        SlurmOptions(
+            partition=args.partition, time=args.time_limit, extra=args.sbatch_arg
+        )
+        if args.slurm
+        else None
+    )
+    options = RunOptions(
+        max_parallel=args.max_parallel,
+        ranks=args.ranks,
+        retry_failed=args.retry_failed,
+        progress=args.progress,
+        slurm=slurm,
+    )
+    outcome = run_study(settings, options)
+    if outcome.interrupted:
+        print(
+            f"interrupted: the study state is in {args.study_dir / 'study.json'}; "
+            "rerun the same command to continue",
+            file=sys.stderr,
+        )
+        return 130
+    failed = [r for r in outcome.records if r["status"] == "failed"]
+    print(
+        f"{len(outcome.records)} points: "
+        + ", ".join(f"{n} {s}" for s, n in sorted(outcome.counts.items()))
+        + f"; results in {args.study_dir / 'regime-map.csv'} and regime-map.json"
+    )
+    for r in failed:
+        print(f"FAILED {r['name']}: {r['message']}", file=sys.stderr)
+    return 1 if failed else 0
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -11,13 +182,47 @@ def main(argv: list[str] | None = None) -> int:
         prog="cohesivefoam", description="cohesiveFoam study tool"
     )
     parser.add_argument("--version", action="store_true", help="print the version")
+    sub = parser.add_subparsers(dest="command")
+    _regime_map_parser(sub)
+    p_plot = sub.add_parser(
+        "plot", help="plot a regime-map study (PNG and SVG in STUDYDIR/plots)"
+    )
+    p_plot.add_argument("study_dir", type=Path, metavar="STUDYDIR")
+    p_sum = sub.add_parser("summary", help="print one case's outcome")
+    p_sum.add_argument("case", type=Path, metavar="CASE")
+    p_sum.add_argument("--average-from", type=float, help="averaging window start")
     args = parser.parse_args(argv)
+
     if args.version:
         from cohesivefoam import __version__
 
         print(__version__)
-    else:
-        parser.print_help()
+        return 0
+    try:
+        if args.command == "regime-map":
+            return _run_regime_map(args)
+        if args.command == "plot":
+            from cohesivefoam.plots import make_plots
+
+            figures = make_plots(args.study_dir)
+            for name in figures:
+                print(os.fspath(args.study_dir / "plots" / f"{name}.png"), "(and .svg)")
+            return 0
+        if args.command == "summary":
+            from cohesivefoam.summary import format_summary, summary_lines
+
+            if not (args.case / "system/controlDict").is_file():
+                raise StudyError(
+                    f"{args.case} is not an OpenFOAM case (no system/controlDict)"
+                )
+            print(format_summary(summary_lines(args.case, args.average_from)))
+            return 0
+    except StudyError as err:
+        print(f"cohesivefoam: error: {err}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        return 130
+    parser.print_help()
     return 0
 
 

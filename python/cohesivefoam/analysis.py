@@ -1,0 +1,200 @@
+"""One case's evidence: the function-object outputs reduced to numbers.
+
+The regime is the last line of ``fluidizationRegime/<t>/regime.dat`` when the
+case has it; otherwise the pure classifier of :mod:`cohesivefoam.regimes`
+decides from ``shearYieldRatio`` (F.dat, else RtauCDF.dat at R_tau = 1) and
+``bedStatistics`` (bedStatistics.dat averaged over the window, alphaCDF.dat).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+from cohesivefoam import outputs, regimes
+from cohesivefoam.outputs import OutputFormatError
+
+
+@dataclass
+class CaseResult:
+    """Everything known about one case's outcome (JSON-serialisable)."""
+
+    regime: str = regimes.UNKNOWN
+    regime_source: str = "none"
+    reasons: list[str] = field(default_factory=list)
+    F_Rtau_lt_1: float | None = None
+    alphaBed: float | None = None
+    alphaEmulsion: float | None = None
+    alphaSpread: float | None = None
+    meanSolidsSpeed: float | None = None
+    tensileToCompressive: float | None = None
+    tensileCellFraction: float | None = None
+    Theta_mean: float | None = None
+    variance_axial: float | None = None
+    variance_lateral: float | None = None
+    latest_time: float | None = None
+    sources: dict[str, str] = field(default_factory=dict)
+    missing: dict[str, str] = field(default_factory=dict)
+    errors: list[str] = field(default_factory=list)
+
+    def as_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+
+def _finite(x: float | None) -> float | None:
+    return x if x is not None and math.isfinite(x) else None
+
+
+def _window_start(table: outputs.Table, average_from: float | None) -> float | None:
+    """The window start, or None (all rows) when no row is in the window."""
+    if average_from is None:
+        return None
+    times = table.column(table.columns[0])
+    return average_from if (times >= average_from).any() else None
+
+
+def analyse_case(
+    case: Path,
+    average_from: float | None = None,
+    thresholds: regimes.Thresholds | None = None,
+) -> CaseResult:
+    """Read a case's outputs and classify it (never raises on missing data)."""
+    t = thresholds if thresholds is not None else regimes.Thresholds()
+    r = CaseResult(latest_time=outputs.latest_time(case))
+
+    def load(filename: str, series: bool = True) -> outputs.Table | None:
+        try:
+            table = (
+                outputs.read_series(case, filename)
+                if series
+                else outputs.read_latest(case, filename)
+            )
+        except (OSError, OutputFormatError, ValueError) as err:
+            r.errors.append(f"{filename}: {err}")
+            return None
+        if table is None or len(table) == 0:
+            r.missing[filename] = outputs.expected_location(case, filename)
+            return None
+        r.sources[filename] = str(table.sources[-1])
+        return table
+
+    def guarded(filename: str, fn: Any) -> None:
+        try:
+            fn()
+        except (OutputFormatError, ValueError, IndexError) as err:
+            r.errors.append(f"{filename}: {err}")
+
+    # F(R_tau < 1)
+    f_table = load("F.dat")
+    if f_table is not None:
+
+        def _f() -> None:
+            r.F_Rtau_lt_1 = _finite(
+                regimes.fraction_from_series(
+                    f_table.column(f_table.columns[0]),
+                    f_table.column("F_Rtau_lt_1"),
+                    f_table.column("nSamples"),
+                    average_from,
+                )
+            )
+
+        guarded("F.dat", _f)
+    if r.F_Rtau_lt_1 is None:
+        cdf = load("RtauCDF.dat", series=False)
+        if cdf is not None:
+
+            def _fcdf() -> None:
+                r.F_Rtau_lt_1 = _finite(
+                    regimes.cdf_at(cdf.column("Rtau_upper"), cdf.column("CDF"), 1.0)
+                )
+
+            guarded("RtauCDF.dat", _fcdf)
+
+    # bed statistics, averaged over the window
+    bed = load("bedStatistics.dat")
+    if bed is not None:
+
+        def _bed() -> None:
+            times = bed.column(bed.columns[0])
+            start = _window_start(bed, average_from)
+            for name in (
+                "alphaBed",
+                "alphaEmulsion",
+                "meanSolidsSpeed",
+                "tensileToCompressive",
+            ):
+                if name in bed.columns:
+                    value = regimes.window_mean(times, bed.column(name), start)
+                    setattr(r, name, _finite(value))
+
+        guarded("bedStatistics.dat", _bed)
+    alpha_cdf = load("alphaCDF.dat", series=False)
+    if alpha_cdf is not None:
+
+        def _spread() -> None:
+            r.alphaSpread = _finite(
+                regimes.alpha_spread(
+                    alpha_cdf.column("alpha_upper"),
+                    alpha_cdf.column("count"),
+                    t.bed_alpha_min,
+                )
+            )
+
+        guarded("alphaCDF.dat", _spread)
+
+    theta = load("Theta.dat")
+    if theta is not None:
+        guarded(
+            "Theta.dat",
+            lambda: setattr(
+                r, "Theta_mean", _finite(float(theta.last()["Theta_mean"]))
+            ),
+        )
+    variance = load("variance.dat")
+    if variance is not None:
+
+        def _var() -> None:
+            last = variance.last()
+            r.variance_axial = _finite(float(last["axial"]))
+            r.variance_lateral = _finite(float(last["lateral"]))
+
+        guarded("variance.dat", _var)
+
+    # the regime: the function object's verdict first
+    try:
+        regime_table = outputs.read_series(case, "regime.dat")
+    except (OSError, OutputFormatError) as err:
+        r.errors.append(f"regime.dat: {err}")
+        regime_table = None
+    if regime_table is not None and len(regime_table) > 0:
+        last = regime_table.last()
+        r.sources["regime.dat"] = str(regime_table.sources[-1])
+        r.regime = last.get("regime", regimes.UNKNOWN)
+        r.regime_source = "regime.dat"
+        r.reasons = [
+            f"last line of {regime_table.sources[-1]} (time {last.get('time')})"
+        ]
+        for name in ("alphaSpread", "tensileCellFraction"):
+            if name in last:
+                setattr(r, name, _finite(float(last[name])))
+        if r.F_Rtau_lt_1 is None and "F_Rtau_lt_1" in last:
+            r.F_Rtau_lt_1 = _finite(float(last["F_Rtau_lt_1"]))
+        return r
+    r.missing.setdefault("regime.dat", outputs.expected_location(case, "regime.dat"))
+    verdict = regimes.classify(
+        regimes.Evidence(
+            F_Rtau_lt_1=r.F_Rtau_lt_1,
+            alphaBed=r.alphaBed,
+            alphaEmulsion=r.alphaEmulsion,
+            alphaSpread=r.alphaSpread,
+            meanSolidsSpeed=r.meanSolidsSpeed,
+            tensileToCompressive=r.tensileToCompressive,
+        ),
+        t,
+    )
+    r.regime = verdict.regime
+    r.regime_source = "classifier"
+    r.reasons = verdict.reasons
+    return r

@@ -1,0 +1,253 @@
+"""Readers of the cohesiveFoam function-object outputs and of solver logs.
+
+The formats are those of docs/CONVENTIONS.md: files under
+``postProcessing/<name>/<startTime>/``, whitespace-separated columns, one
+header line starting with ``#`` that names the columns.  A case that was
+restarted has one ``<startTime>`` directory per run segment; time series are
+merged over the segments (a later segment supersedes the rows of an earlier
+one from its start time on), distributions (CDFs, profiles) are read from the
+latest segment.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import numpy.typing as npt
+
+FloatArray = npt.NDArray[np.float64]
+
+#: Conventional function-object directory of each output file.
+FUNCTION_OBJECT_OF: dict[str, str] = {
+    "F.dat": "shearYieldRatio",
+    "RtauCDF.dat": "shearYieldRatio",
+    "variance.dat": "solidsVelocityVariance",
+    "Theta.dat": "granularTemperatureAverage",
+    "bedStatistics.dat": "bedStatistics",
+    "alphaProfile.dat": "bedStatistics",
+    "alphaCDF.dat": "bedStatistics",
+    "regime.dat": "fluidizationRegime",
+}
+
+_TIME_LINE = re.compile(r"^Time = (\S+)\s*$", re.MULTILINE)
+_EXECUTION_TIME = re.compile(
+    r"^ExecutionTime = (\S+) s\s+ClockTime = (\S+) s", re.MULTILINE
+)
+
+
+class OutputFormatError(ValueError):
+    """A function-object output file does not have the documented format."""
+
+
+@dataclass
+class Table:
+    """Columns of one (or several merged) output files."""
+
+    columns: list[str]
+    rows: list[list[str]]
+    sources: list[Path] = field(default_factory=list)
+
+    def __len__(self) -> int:
+        return len(self.rows)
+
+    def index(self, name: str) -> int:
+        try:
+            return self.columns.index(name)
+        except ValueError:
+            where = ", ".join(str(s) for s in self.sources)
+            raise OutputFormatError(
+                f"no column {name!r} in {where} (columns: {' '.join(self.columns)})"
+            ) from None
+
+    def column(self, name: str) -> FloatArray:
+        i = self.index(name)
+        return np.array([float(r[i]) for r in self.rows], dtype=np.float64)
+
+    def text_column(self, name: str) -> list[str]:
+        i = self.index(name)
+        return [r[i] for r in self.rows]
+
+    def last(self) -> dict[str, str]:
+        if not self.rows:
+            raise OutputFormatError(f"{self.sources} has no data rows")
+        return dict(zip(self.columns, self.rows[-1], strict=True))
+
+
+def _is_number(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
+
+
+def read_table(path: Path) -> Table:
+    """Read one output file; a truncated last row (being written) is skipped."""
+    columns: list[str] | None = None
+    rows: list[list[str]] = []
+    for line in path.read_text().splitlines():
+        stripped = line.strip()
+        if not stripped:
+            continue
+        if stripped.startswith("#"):
+            if not rows:
+                columns = stripped.lstrip("#").split()
+            continue
+        if columns is None:
+            raise OutputFormatError(f"{path}: data before the '#' header line")
+        values = stripped.split()
+        if len(values) != len(columns):
+            continue
+        rows.append(values)
+    if columns is None:
+        raise OutputFormatError(f"{path}: no '#' header line naming the columns")
+    return Table(columns=columns, rows=rows, sources=[path])
+
+
+def _start_time_dirs(directory: Path) -> list[tuple[float, Path]]:
+    found: list[tuple[float, Path]] = []
+    if not directory.is_dir():
+        return found
+    for p in directory.iterdir():
+        if p.is_dir() and _is_number(p.name):
+            found.append((float(p.name), p))
+    return sorted(found)
+
+
+def output_files(case: Path, filename: str) -> list[tuple[float, Path]]:
+    """Every ``postProcessing/<fo>/<startTime>/<filename>``, by start time.
+
+    The conventional function-object directory is used when it has the file,
+    otherwise any function-object directory that has it (a case may name its
+    function objects differently).
+    """
+    post = case / "postProcessing"
+    preferred = FUNCTION_OBJECT_OF.get(filename)
+    candidates: list[Path] = []
+    if preferred is not None:
+        candidates.append(post / preferred)
+    if post.is_dir():
+        candidates += sorted(p for p in post.iterdir() if p.name != preferred)
+    for directory in candidates:
+        files = [
+            (t, d / filename)
+            for t, d in _start_time_dirs(directory)
+            if (d / filename).is_file()
+        ]
+        if files:
+            return files
+    return []
+
+
+def expected_location(case: Path, filename: str) -> str:
+    fo = FUNCTION_OBJECT_OF.get(filename, "*")
+    return str(case / "postProcessing" / fo / "<startTime>" / filename)
+
+
+def read_series(case: Path, filename: str) -> Table | None:
+    """A time series merged over the run segments; None when there is none."""
+    files = output_files(case, filename)
+    if not files:
+        return None
+    merged: Table | None = None
+    for k, (_start, path) in enumerate(files):
+        table = read_table(path)
+        next_start = files[k + 1][0] if k + 1 < len(files) else math.inf
+        rows = [
+            r for r in table.rows if float(r[0]) < next_start or k + 1 == len(files)
+        ]
+        if merged is None:
+            merged = Table(columns=table.columns, rows=[], sources=[])
+        elif table.columns != merged.columns:
+            raise OutputFormatError(
+                f"{path}: columns {table.columns} differ from {merged.sources[0]}"
+            )
+        merged.rows += rows
+        merged.sources.append(path)
+    return merged
+
+
+def read_latest(case: Path, filename: str) -> Table | None:
+    """The file of the latest run segment (distributions); None when absent."""
+    files = output_files(case, filename)
+    if not files:
+        return None
+    return read_table(files[-1][1])
+
+
+def time_directories(directory: Path) -> list[float]:
+    """Numeric time directories of a case (or processor) directory."""
+    return [t for t, _ in _start_time_dirs(directory)]
+
+
+def latest_time(case: Path) -> float | None:
+    """Latest written time of a case, serial or decomposed."""
+    times = time_directories(case)
+    processor0 = case / "processor0"
+    if processor0.is_dir():
+        times += time_directories(processor0)
+    return max(times) if times else None
+
+
+def solver_logs(case: Path, application: str | None) -> list[Path]:
+    """Logs of the solver runs (first run, then resumed ones), oldest first."""
+    if application:
+        logs = [case / f"log.{application}"]
+        logs += sorted(
+            case.glob(f"log.{application}.resume-*"),
+            key=lambda p: (
+                int(p.name.rsplit("-", 1)[1])
+                if p.name.rsplit("-", 1)[1].isdigit()
+                else 0
+            ),
+        )
+        return [p for p in logs if p.is_file()]
+    return sorted(
+        (p for p in case.glob("log.*") if p.is_file()), key=lambda p: p.stat().st_mtime
+    )
+
+
+def _tail(path: Path, nbytes: int = 16384) -> str:
+    with path.open("rb") as f:
+        f.seek(0, 2)
+        size = f.tell()
+        f.seek(max(0, size - nbytes))
+        return f.read().decode(errors="replace")
+
+
+def log_simulated_time(log: Path) -> float | None:
+    """The last ``Time = ...`` of a solver log (read from its tail)."""
+    if not log.is_file():
+        return None
+    matches = _TIME_LINE.findall(_tail(log))
+    for text in reversed(matches):
+        if _is_number(text):
+            return float(text)
+    return None
+
+
+def log_execution_time(log: Path) -> float | None:
+    """The last ``ExecutionTime`` of a solver log, in seconds."""
+    if not log.is_file():
+        return None
+    matches = _EXECUTION_TIME.findall(_tail(log, 65536))
+    return float(matches[-1][0]) if matches else None
+
+
+def log_fatal_error(logs: Iterable[Path]) -> tuple[Path, str] | None:
+    """The log with an OpenFOAM fatal error, and the error's first lines."""
+    for log in logs:
+        if not log.is_file():
+            continue
+        lines = _tail(log, 65536).splitlines()
+        for i, line in enumerate(lines):
+            if "FOAM FATAL" in line:
+                detail = [s.strip() for s in lines[i + 1 : i + 8] if s.strip()]
+                text = " ".join(detail[:4])
+                return log, f"{line.strip()} {text}".strip()
+    return None

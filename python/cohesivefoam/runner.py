@@ -1,0 +1,576 @@
+"""Running a study: concurrency, resume, progress display, Slurm.
+
+Every command is an argument list run with asyncio's subprocess support (no
+shell), in its own process group with its output in a log file of the case:
+
+- a new point runs the case's own ``Allrun`` (``log.Allrun``), or, without
+  one, its application (``decomposePar`` + ``mpirun -np N app -parallel``
+  for ``--ranks N``);
+- a point with results beyond its start time is continued from its latest
+  time (``startFrom latestTime``) with its application
+  (``log.<app>.resume-<k>``), in parallel when it is decomposed.
+
+A point is done when the run ended with exit code 0 at its end time (the
+``.cohesivefoam-done`` marker is then written); otherwise it is failed, its
+logs are kept and the manifest says why.  On Ctrl-C (or SIGTERM) every
+running process group is terminated, the running points are marked
+``interrupted`` and the manifest is saved: rerunning the same command
+continues them.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import os
+import shlex
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, TextIO
+
+from cohesivefoam import outputs, study
+from cohesivefoam.analysis import analyse_case
+from cohesivefoam.regimes import Thresholds
+from cohesivefoam.study import Manifest, Point, StudyError
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+@dataclass
+class SlurmOptions:
+    partition: str | None = None
+    time: str | None = None
+    extra: list[str] = field(default_factory=list)
+
+
+@dataclass
+class StudySettings:
+    template: Path
+    study_dir: Path
+    points: list[Point]
+    end_time: float | None = None
+    average_from: float | None = None
+    parameters_file: str = study.PARAMETERS_FILE
+    thresholds: Thresholds = field(default_factory=Thresholds)
+
+    def as_dict(self) -> dict[str, Any]:
+        return {
+            "template": str(self.template.resolve()),
+            "end_time": self.end_time,
+            "average_from": self.average_from,
+            "parameters_file": self.parameters_file,
+            "N_Bo": sorted({p.nbo for p in self.points}),
+            "alphaCoh1": sorted({p.alpha_coh1 for p in self.points}),
+            "uByUmf": sorted({p.u_ratio for p in self.points}),
+            "thresholds": self.thresholds.as_dict(),
+        }
+
+
+@dataclass
+class RunOptions:
+    max_parallel: int | None = None
+    ranks: int = 1
+    retry_failed: bool = False
+    progress: str = "auto"  # auto | live | plain
+    slurm: SlurmOptions | None = None
+    env: dict[str, str] | None = None
+
+
+@dataclass
+class StudyOutcome:
+    records: list[dict[str, Any]]
+    counts: dict[str, int]
+    interrupted: bool = False
+
+
+# ---------------------------------------------------------------------------
+# Environment and commands
+
+
+def foam_environment(base: dict[str, str] | None = None) -> dict[str, str]:
+    """The environment for the runs: the caller's, with etc/bashrc sourced
+    when no OpenFOAM environment is set up yet."""
+    env = dict(os.environ if base is None else base)
+    bashrc = REPO / "etc/bashrc"
+    if "WM_PROJECT_DIR" in env or not bashrc.is_file():
+        return env
+    proc = subprocess.run(
+        ["bash", "-c", 'source "$1" >/dev/null 2>&1; env -0', "bash", str(bashrc)],
+        env=env,
+        capture_output=True,
+        check=False,
+    )
+    if proc.returncode != 0:
+        return env
+    items = proc.stdout.decode(errors="replace").split("\0")
+    return dict(item.split("=", 1) for item in items if "=" in item)
+
+
+Command = tuple[list[str], str]  # argv, log file name
+
+
+def fresh_commands(case: Path, app: str, ranks: int) -> list[Command]:
+    allrun = case / "Allrun"
+    if allrun.is_file():
+        argv = ["./Allrun"] if os.access(allrun, os.X_OK) else ["bash", "./Allrun"]
+        return [(argv, "log.Allrun")]
+    if ranks > 1:
+        return [
+            (["decomposePar", "-force"], "log.decomposePar"),
+            (["mpirun", "-np", str(ranks), app, "-parallel"], f"log.{app}"),
+        ]
+    return [([app], f"log.{app}")]
+
+
+def processor_count(case: Path) -> int:
+    return sum(
+        1
+        for p in case.glob("processor*")
+        if p.is_dir() and p.name[len("processor") :].isdigit()
+    )
+
+
+def resume_commands(case: Path, app: str) -> list[Command]:
+    k = 1 + sum(1 for _ in case.glob(f"log.{app}.resume-*"))
+    log = f"log.{app}.resume-{k}"
+    nproc = processor_count(case)
+    if nproc > 1:
+        return [(["mpirun", "-np", str(nproc), app, "-parallel"], log)]
+    return [([app], log)]
+
+
+def set_subdomains(case: Path, ranks: int) -> None:
+    """Make the case's decomposition match ``--ranks``."""
+    dict_path = case / "system/decomposeParDict"
+    if not dict_path.is_file():
+        raise StudyError(f"--ranks {ranks} needs {dict_path}")
+    entries: dict[str, float | str] = {"numberOfSubdomains": ranks}
+    method = study.FoamFile(dict_path).get("method")
+    if method in ("simple", "hierarchical"):
+        entries["method"] = "scotch"  # their coefficients fix the count
+    study.set_entries(dict_path, entries)
+
+
+def slurm_script(commands: Sequence[Command], case: Path) -> str:
+    lines = ["#!/bin/bash", "set -e", f"cd {shlex.quote(str(case))}"]
+    for argv, log in commands:
+        lines.append(f"{shlex.join(argv)} > {shlex.quote(log)} 2>&1")
+    return "\n".join(lines) + "\n"
+
+
+def sbatch_argv(
+    name: str, case: Path, script: Path, ranks: int, opts: SlurmOptions
+) -> list[str]:
+    argv = [
+        "sbatch",
+        "--parsable",
+        "--wait",
+        f"--job-name={name}",
+        f"--ntasks={ranks}",
+        f"--chdir={case}",
+        f"--output={case / 'log.slurm-%j'}",
+    ]
+    if opts.partition:
+        argv.append(f"--partition={opts.partition}")
+    if opts.time:
+        argv.append(f"--time={opts.time}")
+    return [*argv, *opts.extra, str(script)]
+
+
+# ---------------------------------------------------------------------------
+# Progress display
+
+
+class Progress:
+    """Plain progress: one line per event (for logs and pipes)."""
+
+    def __init__(self, total: int, stream: TextIO | None = None) -> None:
+        self.stream = stream if stream is not None else sys.stdout
+        self.total = total
+        self.counts = {s: 0 for s in study.STATUSES}
+        self.running: dict[str, Path] = {}
+
+    def summary(self) -> str:
+        c = self.counts
+        return (
+            f"done {c['done']}/{self.total}, running {len(self.running)}, "
+            f"failed {c['failed']}"
+        )
+
+    def event(self, name: str, what: str, message: str = "") -> None:
+        line = f"{name}: {what}" + (f" ({message})" if message else "")
+        self.write_line(f"[{self.summary()}] {line}")
+
+    def write_line(self, line: str) -> None:
+        print(line, file=self.stream, flush=True)
+
+    def started(self, name: str, case: Path, how: str) -> None:
+        self.running[name] = case
+        self.event(name, how)
+
+    def finished(self, name: str, status: str, message: str = "") -> None:
+        self.running.pop(name, None)
+        self.counts[status] = self.counts.get(status, 0) + 1
+        self.event(name, status, message)
+
+    async def run_display(self) -> None:
+        return None
+
+    def close(self) -> None:
+        return None
+
+
+def current_time(case: Path) -> float | None:
+    logs = [p for p in case.glob("log.*") if p.is_file()]
+    for log in sorted(logs, key=lambda p: p.stat().st_mtime, reverse=True):
+        t = outputs.log_simulated_time(log)
+        if t is not None:
+            return t
+    return None
+
+
+class LiveProgress(Progress):
+    """A block redrawn in place on a terminal: counts and each running
+    point's simulated time (from its newest log)."""
+
+    def __init__(
+        self,
+        total: int,
+        end_times: dict[str, float],
+        stream: TextIO | None = None,
+        interval: float = 0.5,
+    ) -> None:
+        super().__init__(total, stream)
+        self.end_times = end_times
+        self.interval = interval
+        self.drawn = 0
+        self.t0 = time.monotonic()
+
+    def block(self) -> list[str]:
+        elapsed = time.monotonic() - self.t0
+        lines = [f"regime map: {self.summary()}  [{elapsed:.0f} s]"]
+        for name, case in sorted(self.running.items()):
+            t = current_time(case)
+            end = self.end_times.get(name)
+            shown = "starting" if t is None else f"t = {t:g}"
+            if t is not None and end:
+                shown += f" / {end:g} ({100 * t / end:.0f} %)"
+            lines.append(f"  {name}: {shown}")
+        return lines
+
+    def _erase(self) -> None:
+        if self.drawn:
+            self.stream.write(f"\x1b[{self.drawn}F\x1b[J")
+            self.drawn = 0
+
+    def redraw(self) -> None:
+        self._erase()
+        lines = self.block()
+        self.stream.write("\n".join(lines) + "\n")
+        self.stream.flush()
+        self.drawn = len(lines)
+
+    def write_line(self, line: str) -> None:
+        self._erase()
+        self.stream.write(line + "\n")
+        self.redraw()
+
+    async def run_display(self) -> None:
+        while True:
+            self.redraw()
+            await asyncio.sleep(self.interval)
+
+    def close(self) -> None:
+        self.redraw()
+
+
+# ---------------------------------------------------------------------------
+# The study
+
+
+class StudyRunner:
+    def __init__(self, settings: StudySettings, options: RunOptions) -> None:
+        self.s = settings
+        self.o = options
+        self.env = options.env if options.env is not None else foam_environment()
+        self.env["COHESIVEFOAM_RANKS"] = str(options.ranks)
+        self.manifest = Manifest.load_or_create(settings.study_dir, settings.as_dict())
+        self.end_times: dict[str, float] = {}
+
+    # -- planning -----------------------------------------------------------
+    def required_end(self, case: Path) -> float:
+        return self.s.end_time if self.s.end_time is not None else study.end_time(case)
+
+    def plan(self, point: Point) -> str:
+        """fresh | resume | done | failed (kept)"""
+        case = self.s.study_dir / point.name
+        entry = self.manifest.points.get(point.name, {})
+        if not (case / "system/controlDict").is_file():
+            return "fresh"
+        end = self.required_end(case)
+        self.end_times[point.name] = end
+        if study.is_done(case, end):
+            return "done"
+        if entry.get("status") == "failed" and not self.o.retry_failed:
+            return "failed"
+        return "resume" if study.solver_started(case) else "fresh"
+
+    # -- running ------------------------------------------------------------
+    async def _exec(self, argv: list[str], case: Path, log: str, point: str) -> int:
+        with (case / log).open("wb") as out:
+            try:
+                proc = await asyncio.create_subprocess_exec(
+                    *argv,
+                    cwd=case,
+                    stdin=asyncio.subprocess.DEVNULL,
+                    stdout=out,
+                    stderr=asyncio.subprocess.STDOUT,
+                    env=self.env,
+                    start_new_session=True,
+                )
+            except FileNotFoundError:
+                out.write(f"cohesivefoam: command not found: {argv[0]}\n".encode())
+                return 127
+            try:
+                return await proc.wait()
+            except asyncio.CancelledError:
+                await self._terminate(proc, case, log)
+                raise
+
+    async def _terminate(
+        self, proc: asyncio.subprocess.Process, case: Path, log: str
+    ) -> None:
+        if self.o.slurm is not None:
+            job = (case / log).read_text(errors="replace").strip().split(";")[0]
+            if job.isdigit() and shutil.which("scancel"):
+                subprocess.run(["scancel", job], check=False)
+        for sig, wait in ((signal.SIGTERM, 10.0), (signal.SIGKILL, 5.0)):
+            with contextlib.suppress(ProcessLookupError):
+                os.killpg(proc.pid, sig)
+            try:
+                await asyncio.wait_for(proc.wait(), wait)
+                return
+            except TimeoutError:
+                continue
+
+    def _prepare(self, point: Point, action: str) -> tuple[Path, list[Command]]:
+        case = self.s.study_dir / point.name
+        if action == "fresh":
+            previous = [p for p in case.glob("log.*")] if case.is_dir() else []
+            kept = {p.name: p.read_bytes() for p in previous}
+            study.clone_point(
+                self.s.template, case, point, self.s.end_time, self.s.parameters_file
+            )
+            if kept:
+                done_attempts = self.manifest.points.get(point.name, {}).get(
+                    "attempts", 0
+                )
+                attempt = case / f"logs.attempt{done_attempts}"
+                attempt.mkdir(exist_ok=True)
+                for name, data in kept.items():
+                    (attempt / name).write_bytes(data)
+            if self.o.ranks > 1:
+                set_subdomains(case, self.o.ranks)
+            app = study.application(case)
+            commands = fresh_commands(case, app, self.o.ranks)
+        else:
+            study.set_control(case, start_from="latestTime", end=self.s.end_time)
+            app = study.application(case)
+            commands = resume_commands(case, app)
+        self.end_times[point.name] = self.required_end(case)
+        return case, commands
+
+    async def run_point(
+        self, point: Point, action: str, sem: asyncio.Semaphore, progress: Progress
+    ) -> None:
+        name = point.name
+        async with sem:
+            try:
+                case, commands = await asyncio.to_thread(self._prepare, point, action)
+            except (StudyError, OSError, ValueError) as err:
+                self.manifest.update(name, status="failed", message=f"setup: {err}")
+                progress.finished(name, "failed", f"setup: {err}")
+                return
+            attempts = int(self.manifest.points.get(name, {}).get("attempts", 0)) + 1
+            how = (
+                "started"
+                if action == "fresh"
+                else f"resumed from t = {outputs.latest_time(case):g}"
+            )
+            self.manifest.update(
+                name,
+                status="running",
+                message=how,
+                attempts=attempts,
+                point=point.as_dict(),
+            )
+            progress.started(name, case, how)
+            rc = 0
+            try:
+                if self.o.slurm is not None:
+                    script = case / "cohesivefoam-job.sh"
+                    script.write_text(slurm_script(commands, case))
+                    script.chmod(0o755)
+                    argv = sbatch_argv(name, case, script, self.o.ranks, self.o.slurm)
+                    rc = await self._exec(argv, case, "log.sbatch", name)
+                else:
+                    for argv, log in commands:
+                        rc = await self._exec(argv, case, log, name)
+                        if rc != 0:
+                            break
+            except asyncio.CancelledError:
+                self.manifest.update(
+                    name,
+                    status="interrupted",
+                    message=f"interrupted at t = {outputs.latest_time(case)}; "
+                    "rerun to continue",
+                )
+                progress.finished(name, "interrupted")
+                raise
+            status, message = self.evaluate(case, rc, [log for _, log in commands])
+            self.manifest.update(name, status=status, message=message)
+            progress.finished(name, status, "" if status == "done" else message)
+
+    def evaluate(self, case: Path, rc: int, logs: list[str]) -> tuple[str, str]:
+        end = self.required_end(case)
+        latest = outputs.latest_time(case)
+        log_paths = [case / log for log in logs]
+        try:
+            app = study.application(case)
+            log_paths += outputs.solver_logs(case, app)
+        except StudyError:
+            pass
+        fatal = outputs.log_fatal_error(reversed(log_paths))
+        where = f"log: {fatal[0] if fatal else case / logs[-1]}" if logs else ""
+        shown = "n/a" if latest is None else f"{latest:g}"
+        if rc == 0 and study.reached(latest, end):
+            study.write_done_marker(case, end)
+            return "done", f"reached t = {shown}"
+        if rc != 0:
+            what = f"exit code {rc} at t = {shown}"
+        else:
+            what = f"stopped at t = {shown} before endTime {end:g}"
+        return "failed", "; ".join(
+            x for x in (what, fatal[1] if fatal else "", where) if x
+        )
+
+    async def run_all(self, work: list[tuple[Point, str]], progress: Progress) -> None:
+        n = self.o.max_parallel or (
+            len(work)
+            if self.o.slurm is not None
+            else max(1, (os.cpu_count() or 1) // self.o.ranks)
+        )
+        sem = asyncio.Semaphore(max(1, n))
+        loop = asyncio.get_running_loop()
+        main = asyncio.current_task()
+        if main is not None:
+            with contextlib.suppress(NotImplementedError, RuntimeError):
+                loop.add_signal_handler(signal.SIGTERM, main.cancel)
+        display = asyncio.create_task(progress.run_display())
+        try:
+            await asyncio.gather(
+                *(self.run_point(p, action, sem, progress) for p, action in work)
+            )
+        finally:
+            display.cancel()
+            with contextlib.suppress(asyncio.CancelledError):
+                await display
+            with contextlib.suppress(NotImplementedError, RuntimeError):
+                loop.remove_signal_handler(signal.SIGTERM)
+
+    def make_progress(self, total: int) -> Progress:
+        mode = self.o.progress
+        if mode == "auto":
+            mode = "live" if sys.stdout.isatty() else "plain"
+        if mode == "live":
+            return LiveProgress(total, self.end_times)
+        return Progress(total)
+
+    def run(self) -> StudyOutcome:
+        study.check_template(self.s.template, self.s.parameters_file)
+        if self.o.slurm is not None and shutil.which("sbatch") is None:
+            raise StudyError(
+                "--slurm: no 'sbatch' on PATH (is this a Slurm login node?); "
+                "run without --slurm to run the points on this machine"
+            )
+        if self.o.ranks < 1:
+            raise StudyError("--ranks must be >= 1")
+        self.s.study_dir.mkdir(parents=True, exist_ok=True)
+        progress = self.make_progress(len(self.s.points))
+        work: list[tuple[Point, str]] = []
+        for point in self.s.points:
+            action = self.plan(point)
+            entry = self.manifest.points.get(point.name, {})
+            if action in ("done", "failed"):
+                if action == "done" and entry.get("status") != "done":
+                    self.manifest.update(
+                        point.name, status="done", point=point.as_dict()
+                    )
+                progress.counts[action] += 1
+                progress.event(
+                    point.name,
+                    f"{action} earlier, skipped",
+                    entry.get("message", "") if action == "failed" else "",
+                )
+            else:
+                self.manifest.update(
+                    point.name,
+                    status=entry.get("status", "pending")
+                    if entry.get("status") in ("interrupted", "failed")
+                    else "pending",
+                    point=point.as_dict(),
+                )
+                work.append((point, action))
+        self.manifest.save()
+        interrupted = False
+        try:
+            asyncio.run(self.run_all(work, progress))
+        except (KeyboardInterrupt, asyncio.CancelledError):
+            interrupted = True
+        finally:
+            progress.close()
+            # anything still marked running was cut off: make it resumable
+            for name, entry in self.manifest.points.items():
+                if entry.get("status") == "running" and any(
+                    p.name == name for p, _ in work
+                ):
+                    self.manifest.points[name]["status"] = "interrupted"
+            self.manifest.save()
+        if interrupted:
+            return StudyOutcome(
+                records=[], counts=dict(progress.counts), interrupted=True
+            )
+        records = self.report()
+        counts: dict[str, int] = {}
+        for rec in records:
+            counts[rec["status"]] = counts.get(rec["status"], 0) + 1
+        return StudyOutcome(records=records, counts=counts)
+
+    def report(self) -> list[dict[str, Any]]:
+        records = []
+        for point in self.s.points:
+            case = self.s.study_dir / point.name
+            entry = self.manifest.points.get(point.name, {})
+            status = entry.get("status", "pending")
+            result = (
+                analyse_case(case, self.s.average_from, self.s.thresholds)
+                if case.is_dir()
+                else None
+            )
+            records.append(
+                study.point_record(
+                    point, status, entry.get("message", ""), case, result
+                )
+            )
+        study.write_reports(self.s.study_dir, records, self.s.as_dict())
+        return records
+
+
+def run_study(settings: StudySettings, options: RunOptions) -> StudyOutcome:
+    return StudyRunner(settings, options).run()
