@@ -204,6 +204,16 @@ protected:
             const dimensionSet& dims
         ) const;
 
+        //- Store \p value in the function-object state with 17 digits
+        //  (lists are turned into tokens at the default precision)
+        template<class Type>
+        void setPreciseProperty(const word& key, const Type& value)
+        {
+            const unsigned int oldPrecision = IOstream::defaultPrecision(17);
+            setProperty(key, value);
+            IOstream::defaultPrecision(oldPrecision);
+        }
+
         //- Write a state field with 17 significant digits
         void writeStateField(const regIOobject& field) const;
 

@@ -110,9 +110,9 @@ bool Foam::functionObjects::granularTemperatureAverage::write()
 {
     if (stateWriteTime())
     {
-        setProperty("sumAlphaThetaV", sumAlphaThetaV_);
-        setProperty("sumAlphaV", sumAlphaV_);
-        setProperty("nSamples", nSamples_);
+        setPreciseProperty("sumAlphaThetaV", sumAlphaThetaV_);
+        setPreciseProperty("sumAlphaV", sumAlphaV_);
+        setPreciseProperty("nSamples", nSamples_);
     }
 
     return true;

@@ -39,10 +39,10 @@ Foam::scalarList Foam::functionObjects::shearYieldRatio::upperEdges() const
 
 void Foam::functionObjects::shearYieldRatio::writeState()
 {
-    setProperty("counts", counts_);
-    setProperty("nBelowOne", nBelowOne_);
-    setProperty("nBed", nBed_);
-    setProperty("nSamples", nSamples_);
+    setPreciseProperty("counts", counts_);
+    setPreciseProperty("nBelowOne", nBelowOne_);
+    setPreciseProperty("nBed", nBed_);
+    setPreciseProperty("nSamples", nSamples_);
 
     autoPtr<OFstream> osPtr(newFile("RtauCDF.dat", "Rtau_upper count CDF"));
     if (osPtr.valid())

@@ -26,7 +26,7 @@ namespace functionObjects
 
 void Foam::functionObjects::solidsVelocityVariance::writeState()
 {
-    setProperty("nSamples", nSamples_);
+    setPreciseProperty("nSamples", nSamples_);
     writeStateField(weightPtr_());
     writeStateField(UMeanPtr_());
     writeStateField(UVariancePtr_());

@@ -1,0 +1,181 @@
+/*---------------------------------------------------------------------------*\
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+-------------------------------------------------------------------------------
+Class
+    Foam::functionObjects::bedStatistics
+
+Group
+    grpCohesiveFunctionObjects
+
+Description
+    Bed-structure statistics of Askarishahi, Salehi & Radl (2022), over the
+    sampled times (each sample weighs the same):
+
+    - per cell, the time-mean solids fraction <eps_s> and voidage
+      <alpha_g> = 1 - <eps_s> (fields <name>:alphaMean, <name>:voidageMean);
+    - when the fields pTensile.<phase> and pCompressive.<phase> exist
+      (cohesiveKineticTheory with the Gu cohesion model), their time means
+      (<name>:pTensileMean, <name>:pCompressiveMean) and the field of the
+      ratio |<pTensile>| / <pCompressive> (<name>:tensileToCompressive,
+      0 where <pCompressive> <= 0);
+    - bed- and emulsion-averaged eps_s, cell-volume weighted:
+
+          alphaBed      = sum_t sum_{eps_s > alphaMin}(eps_s V)
+                        / sum_t sum_{eps_s > alphaMin}(V)
+          alphaEmulsion = the same over eps_s >= emulsionAlpha;
+
+    - the mean solids speed of the bed, solids-volume weighted:
+
+          meanSolidsSpeed = sum_t sum_bed(eps_s |u_s| V)
+                          / sum_t sum_bed(eps_s V);
+
+    - the bed ratio of tensile to compressive pressure
+
+          tensileToCompressive = sum_t sum_bed(|pTensile| V)
+                               / sum_t sum_bed(pCompressive V)
+
+      (0 when the pressure fields do not exist);
+    - the laterally averaged time-mean eps_s profile along the height
+      h = x.n (n = -g/|g|): cell-volume-weighted mean of <eps_s> over the
+      cells whose centre falls in each of nHeightBins equal bins between the
+      lowest and highest point of the mesh (alphaProfile.dat,
+      \c # height alpha_mean, height at the bin centre, empty bins left out);
+    - the distribution of eps_s over the bed cells and sampled times,
+      nAlphaBins equal bins on [0, 1] (alphaCDF.dat, \c # alpha_upper count
+      CDF; cell counts).
+
+    bedStatistics.dat (\c # time alphaBed alphaEmulsion meanSolidsSpeed
+    tensileToCompressive) is appended every sample with the running values;
+    the fields, alphaProfile.dat and alphaCDF.dat are written at write times
+    (and at the end in postProcess mode).
+
+    Restart: the mean fields (17 digits) and the sums, counts and sample
+    numbers in the function-object state.
+
+Usage
+    \verbatim
+    bedStatistics
+    {
+        type            bedStatistics;
+        libs            ("libcohesiveFunctionObjects.so");
+        phase           particles;
+        alphaMin        0.05;   // bed: eps_s > alphaMin, [0, 1)
+        emulsionAlpha   0.3;    // emulsion: eps_s >= emulsionAlpha, (0, 1]
+        nHeightBins     50;     // [1, 100000]
+        nAlphaBins      100;    // [1, 100000]
+        // U pTensile pCompressive: field names, default <name>.<phase>
+    }
+    \endverbatim
+
+SourceFiles
+    bedStatistics.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef functionObjects_bedStatistics_H
+#define functionObjects_bedStatistics_H
+
+#include "cohesivePhaseFunctionObject.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class bedStatistics Declaration
+\*---------------------------------------------------------------------------*/
+
+class bedStatistics
+:
+    public cohesivePhaseFunctionObject
+{
+    // Private Data
+
+        //- Field names
+        word UName_;
+        word pTensileName_;
+        word pCompressiveName_;
+
+        //- Bed and emulsion thresholds
+        scalar alphaMin_;
+        scalar emulsionAlpha_;
+
+        //- Bins
+        label nHeightBins_;
+        label nAlphaBins_;
+
+        //- Per-cell time means
+        autoPtr<volScalarField> alphaMeanPtr_;
+        autoPtr<volScalarField> pTensileMeanPtr_;
+        autoPtr<volScalarField> pCompressiveMeanPtr_;
+
+        //- Number of samples with pressure fields
+        scalar nPressureSamples_;
+
+        //- Running sums: bed alpha V, bed V, emulsion alpha V, emulsion V,
+        //  bed alpha |U| V, bed |pTensile| V, bed pCompressive V
+        scalarList sums_;
+
+        //- eps_s histogram over the bed
+        scalarList alphaCounts_;
+
+
+    // Private Member Functions
+
+        //- Running values: alphaBed, alphaEmulsion, speed, ratio
+        scalarList values() const;
+
+        //- Store the state, write the fields and the profile/CDF files
+        void writeState();
+
+
+public:
+
+    //- Runtime type information
+    TypeName("bedStatistics");
+
+
+    // Constructors
+
+        //- Construct from Time and dictionary
+        bedStatistics
+        (
+            const word& name,
+            const Time& runTime,
+            const dictionary& dict
+        );
+
+
+    //- Destructor
+    virtual ~bedStatistics() = default;
+
+
+    // Member Functions
+
+        //- Read the settings
+        virtual bool read(const dictionary& dict);
+
+        //- Sample
+        virtual bool execute();
+
+        //- Write at write times
+        virtual bool write();
+
+        //- Write at the end (postProcess mode)
+        virtual bool end();
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace functionObjects
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

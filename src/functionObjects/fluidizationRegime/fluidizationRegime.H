@@ -1,0 +1,203 @@
+/*---------------------------------------------------------------------------*\
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+-------------------------------------------------------------------------------
+Class
+    Foam::functionObjects::fluidizationRegime
+
+Group
+    grpCohesiveFunctionObjects
+
+Description
+    Classifies the run so far into the fluidization regimes of Askarishahi,
+    Salehi & Radl (2022): bubbling, bubblingClustering, bubblelessExpansion
+    or stationary, and writes the evidence at every sample to regime.dat
+
+        # time regime F_Rtau_lt_1 alphaSpread alphaBed alphaEmulsion
+          meanSolidsSpeed tensileCellFraction
+
+    and to the log (Info when the regime changes).
+
+    The statistics are recomputed here (not taken from the other objects,
+    which may be absent or configured differently); a few field passes per
+    sample.  Over the bed cells (eps_s > alphaMin) and all samples:
+
+    - F: fraction of (cell, sample) pairs with R_tau < 1 (cell counts;
+      R_tau as in shearYieldRatio: Rtau.<phase>, or tauShear/tauYield);
+    - alphaSpread: the cell-volume-weighted standard deviation of eps_s
+      (pooled over samples with the update of Chan, Golub & LeVeque 1979;
+      no sum of squares minus square of sums);
+    - alphaBed, alphaEmulsion: volume-weighted mean eps_s of the bed and of
+      the emulsion (eps_s >= emulsionAlpha);
+    - meanSolidsSpeed: sum(eps_s |u_s| V)/sum(eps_s V) over the bed;
+    - tensileCellFraction: fraction of (cell, sample) pairs with
+      pTensile + pCompressive < 0 (0 when those fields do not exist).
+
+    Decision rule, applied in this order to the running values:
+
+    1. stationary           if tensileCellFraction >= tensileFractionStationary
+                            and meanSolidsSpeed <= speedMax;
+    2. bubblelessExpansion  if F >= FBubbleless
+                            and alphaSpread <= alphaSpreadMax
+                            and |alphaBed - alphaEmulsion| <= alphaDifferenceMax
+                            and meanSolidsSpeed <= speedMax;
+    3. bubblingClustering   if F > FBubbling;
+    4. bubbling             otherwise (F <= FBubbling).
+
+    The study's criteria: F <= 0.8 bubbling (0.5..0.8 mainly bubbling),
+    F >= 0.8 but not about 1 bubbling-clustering, F about 1 with an almost
+    uniform eps_s, equal bed and emulsion eps_s and about zero mean solids
+    velocity bubble-less, tensile-dominated and not fluidized stationary.
+
+    Restart: all running sums in the function-object state.
+
+Usage
+    \verbatim
+    fluidizationRegime
+    {
+        type                        fluidizationRegime;
+        libs                        ("libcohesiveFunctionObjects.so");
+        phase                       particles;
+        alphaMin                    0.05;   // [0, 1)
+        emulsionAlpha               0.3;    // (0, 1]
+        FBubbling                   0.8;    // [0, 1]
+        FBubbleless                 0.98;   // [FBubbling, 1]
+        alphaSpreadMax              0.03;   // [0, 1]
+        alphaDifferenceMax          0.01;   // [0, 1]
+        speedMax                    0.01;   // m/s, >= 0
+        tensileFractionStationary   0.5;    // [0, 1]
+        // Rtau, or tauShear + tauYield; U, pTensile, pCompressive
+    }
+    \endverbatim
+
+    Reference:
+    \verbatim
+        Chan, T.F., Golub, G.H., LeVeque, R.J. (1979). Updating formulae and
+        a pairwise algorithm for computing sample variances. Stanford
+        report STAN-CS-79-773.
+    \endverbatim
+
+SourceFiles
+    fluidizationRegime.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef functionObjects_fluidizationRegime_H
+#define functionObjects_fluidizationRegime_H
+
+#include "cohesivePhaseFunctionObject.H"
+#include "Enum.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+
+/*---------------------------------------------------------------------------*\
+                     Class fluidizationRegime Declaration
+\*---------------------------------------------------------------------------*/
+
+class fluidizationRegime
+:
+    public cohesivePhaseFunctionObject
+{
+public:
+
+    //- The regimes
+    enum class regime
+    {
+        bubbling,
+        bubblingClustering,
+        bubblelessExpansion,
+        stationary
+    };
+
+    //- Names of the regimes
+    static const Enum<regime> regimeNames;
+
+
+private:
+
+    // Private Data
+
+        //- Field names
+        word UName_;
+        word pTensileName_;
+        word pCompressiveName_;
+
+        //- Thresholds
+        scalar alphaMin_;
+        scalar emulsionAlpha_;
+        scalar FBubbling_;
+        scalar FBubbleless_;
+        scalar alphaSpreadMax_;
+        scalar alphaDifferenceMax_;
+        scalar speedMax_;
+        scalar tensileFractionStationary_;
+
+        //- Running sums: 0 N(R<1), 1 N bed, 2 N tensile, 3 bed V,
+        //  4 emulsion alpha V, 5 emulsion V, 6 bed alpha V, 7 bed alpha |U| V
+        scalarList sums_;
+
+        //- Pooled volume-weighted mean and M2 of eps_s over the bed
+        scalar alphaMean_;
+        scalar alphaM2_;
+
+        //- Last regime (for reporting changes)
+        label lastRegime_;
+
+
+    // Private Member Functions
+
+        //- The evidence: F, spread, bed, emulsion, speed, tensile fraction
+        scalarList evidence() const;
+
+        //- The regime from the evidence
+        regime classify(const scalarList& e) const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("fluidizationRegime");
+
+
+    // Constructors
+
+        //- Construct from Time and dictionary
+        fluidizationRegime
+        (
+            const word& name,
+            const Time& runTime,
+            const dictionary& dict
+        );
+
+
+    //- Destructor
+    virtual ~fluidizationRegime() = default;
+
+
+    // Member Functions
+
+        //- Read the settings
+        virtual bool read(const dictionary& dict);
+
+        //- Sample and classify
+        virtual bool execute();
+
+        //- Store the state at write times
+        virtual bool write();
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace functionObjects
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
