@@ -150,7 +150,11 @@ def expected_location(case: Path, filename: str) -> str:
 
 
 def read_series(case: Path, filename: str) -> Table | None:
-    """A time series merged over the run segments; None when there is none."""
+    """A time series merged over the run segments; None when there is none.
+
+    A segment started at t_k (a restart from the time directory t_k)
+    supersedes the rows of the earlier segments after t_k.
+    """
     files = output_files(case, filename)
     if not files:
         return None
@@ -158,9 +162,7 @@ def read_series(case: Path, filename: str) -> Table | None:
     for k, (_start, path) in enumerate(files):
         table = read_table(path)
         next_start = files[k + 1][0] if k + 1 < len(files) else math.inf
-        rows = [
-            r for r in table.rows if float(r[0]) < next_start or k + 1 == len(files)
-        ]
+        rows = [r for r in table.rows if float(r[0]) <= next_start]
         if merged is None:
             merged = Table(columns=table.columns, rows=[], sources=[])
         elif table.columns != merged.columns:

@@ -296,6 +296,9 @@ class LiveProgress(Progress):
 
 class StudyRunner:
     def __init__(self, settings: StudySettings, options: RunOptions) -> None:
+        # absolute paths: job scripts and messages must not depend on the cwd
+        settings.template = settings.template.resolve()
+        settings.study_dir = settings.study_dir.resolve()
         self.s = settings
         self.o = options
         self.env = options.env if options.env is not None else foam_environment()

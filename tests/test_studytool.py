@@ -1,0 +1,891 @@
+"""Tests of the regime-map study tool (python/cohesivefoam), issue 7.
+
+Runs use a fake solver (tests/studytool/bin/fakeCohesiveFoam, a Python
+script that steps in time with sleeps and writes the function-object outputs
+of docs/CONVENTIONS.md) in a fake template case (tests/studytool/fakeBed), so
+that nothing here needs OpenFOAM and everything is fast.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from cohesivefoam import analysis, outputs, plots, regimes, runner, study, summary
+from cohesivefoam.cli import main
+from cohesivefoam.regimes import Evidence, Thresholds, classify
+from foamlib import FoamFile
+
+HERE = Path(__file__).resolve().parent
+FAKE = HERE / "studytool"
+TEMPLATE = FAKE / "fakeBed"
+FAKE_BIN = FAKE / "bin"
+COHESIVEFOAM = Path(sys.executable).parent / "cohesivefoam"
+
+
+def fake_env(step_sleep: float = 0.0) -> dict[str, str]:
+    env = dict(os.environ)
+    env["PATH"] = f"{FAKE_BIN}{os.pathsep}{env['PATH']}"
+    env["FAKE_STEP_SLEEP"] = str(step_sleep)
+    env["WM_PROJECT_DIR"] = env.get("WM_PROJECT_DIR", "/nonexistent-no-foam-needed")
+    return env
+
+
+@pytest.fixture()
+def fake_path(monkeypatch: pytest.MonkeyPatch) -> None:
+    for key, value in fake_env().items():
+        monkeypatch.setenv(key, value)
+
+
+def down(x: float) -> float:
+    return float(np.nextafter(x, -np.inf))
+
+
+def up(x: float) -> float:
+    return float(np.nextafter(x, np.inf))
+
+
+# ---------------------------------------------------------------------------
+# Classifier: at and around each threshold
+
+T = Thresholds()
+UNIFORM = {"alphaBed": 0.41, "alphaEmulsion": 0.41, "alphaSpread": 0.02}
+BUBBLY = {"alphaBed": 0.45, "alphaEmulsion": 0.55, "alphaSpread": 0.3}
+
+
+@pytest.mark.parametrize(
+    ("F", "bed", "expected"),
+    [
+        (0.0, BUBBLY, "bubbling"),
+        (down(T.f_clustering), BUBBLY, "bubbling"),
+        (T.f_clustering, BUBBLY, "bubblingClustering"),
+        (up(T.f_clustering), BUBBLY, "bubblingClustering"),
+        (down(T.f_yield), UNIFORM, "bubblingClustering"),
+        (T.f_yield, UNIFORM, "bubblelessExpansion"),
+        (1.0, UNIFORM, "bubblelessExpansion"),
+    ],
+)
+def test_classifier_F_thresholds(
+    F: float, bed: dict[str, float], expected: str
+) -> None:
+    c = classify(Evidence(F_Rtau_lt_1=F, meanSolidsSpeed=0.05, **bed))
+    assert c.regime == expected, c.reasons
+
+
+def test_classifier_transition_zone_is_bubbling_with_a_note() -> None:
+    at = classify(Evidence(F_Rtau_lt_1=T.f_transition))
+    below = classify(Evidence(F_Rtau_lt_1=down(T.f_transition)))
+    assert at.regime == below.regime == "bubbling"
+    assert any("transition" in r for r in at.reasons)
+    assert not any("transition" in r for r in below.reasons)
+
+
+def test_classifier_tensile_dominance_threshold() -> None:
+    base = {"F_Rtau_lt_1": 1.0, "meanSolidsSpeed": 0.0, **UNIFORM}
+    at = classify(Evidence(tensileToCompressive=T.tensile_dominance, **base))
+    below = classify(Evidence(tensileToCompressive=down(T.tensile_dominance), **base))
+    assert at.regime == "stationary"
+    assert below.regime == "bubblelessExpansion"
+    # tension dominating in a moving bed is not a stationary bed
+    moving = dict(base, meanSolidsSpeed=up(T.still_speed))
+    assert classify(Evidence(tensileToCompressive=2.0, **moving)).regime == (
+        "bubblelessExpansion"
+    )
+    still = dict(base, meanSolidsSpeed=T.still_speed)
+    assert classify(Evidence(tensileToCompressive=2.0, **still)).regime == "stationary"
+
+
+def test_classifier_uniformity_threshold_and_channelling() -> None:
+    tol = 2.0**-7  # exactly representable, so "at" is exact
+    th = Thresholds(uniform_alpha_tol=tol)
+    e = {"F_Rtau_lt_1": 1.0, "alphaBed": 0.5, "alphaEmulsion": 0.5 + tol}
+    assert classify(Evidence(meanSolidsSpeed=0.05, **e), th).regime == (
+        "bubblelessExpansion"
+    )
+    tighter = Thresholds(uniform_alpha_tol=down(tol))
+    # non-uniform with F about 1: moving -> clustering, at rest -> channelling
+    assert classify(Evidence(meanSolidsSpeed=0.05, **e), tighter).regime == (
+        "bubblingClustering"
+    )
+    resting = classify(Evidence(meanSolidsSpeed=0.0, **e), tighter)
+    assert resting.regime == "stationary"
+    assert any("channelling" in r for r in resting.reasons)
+    # the eps_s spread is the other uniformity criterion
+    spread = {"F_Rtau_lt_1": 1.0, "alphaBed": 0.41, "alphaEmulsion": 0.41}
+    assert classify(Evidence(alphaSpread=T.max_alpha_spread, **spread)).regime == (
+        "bubblelessExpansion"
+    )
+    assert classify(
+        Evidence(alphaSpread=up(T.max_alpha_spread), meanSolidsSpeed=0.05, **spread)
+    ).regime == ("bubblingClustering")
+
+
+def test_classifier_thresholds_are_parameters_and_missing_F_is_unknown() -> None:
+    e = Evidence(F_Rtau_lt_1=0.7)
+    assert classify(e).regime == "bubbling"
+    assert classify(e, Thresholds(f_clustering=0.6)).regime == "bubblingClustering"
+    assert classify(Evidence(F_Rtau_lt_1=None)).regime == regimes.UNKNOWN
+    assert classify(Evidence(F_Rtau_lt_1=float("nan"))).regime == regimes.UNKNOWN
+
+
+def _rtau_samples(fraction_below_1: float, n: int = 10000) -> np.ndarray:
+    rng = np.random.default_rng(7)
+    k = round(fraction_below_1 * n)
+    below = rng.uniform(0.01, 0.999, size=k)
+    above = rng.uniform(1.001, 50.0, size=n - k)
+    return np.concatenate([below, above])
+
+
+def _write(path: Path, header: str, rows: list[str]) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text("# " + header + "\n" + "".join(r + "\n" for r in rows))
+
+
+def _synthetic_case(
+    root: Path, rtau: np.ndarray, alpha: np.ndarray, bed: tuple[float, ...]
+) -> Path:
+    """A case whose outputs are histograms of the given samples."""
+    case = root / "case"
+    (case / "system").mkdir(parents=True)
+    (case / "system/controlDict").write_text("application x;\nendTime 1;\n")
+    edges = np.array([0.001, 0.01, 0.1, 0.5, 1.0, 2.0, 10.0, 100.0])
+    counts, _ = np.histogram(rtau, bins=np.concatenate([[0.0], edges]))
+    cdf = np.cumsum(counts) / counts.sum()
+    _write(
+        case / "postProcessing/shearYieldRatio/0/RtauCDF.dat",
+        "Rtau_upper count CDF",
+        [f"{u:g} {c} {f:.9g}" for u, c, f in zip(edges, counts, cdf, strict=True)],
+    )
+    a_edges = np.round(np.arange(1, 33) * 0.02, 2)
+    a_counts, _ = np.histogram(alpha, bins=np.concatenate([[0.0], a_edges]))
+    a_cdf = np.cumsum(a_counts) / a_counts.sum()
+    _write(
+        case / "postProcessing/bedStatistics/0/alphaCDF.dat",
+        "alpha_upper count CDF",
+        [
+            f"{u:.2f} {c} {f:.9g}"
+            for u, c, f in zip(a_edges, a_counts, a_cdf, strict=True)
+        ],
+    )
+    _write(
+        case / "postProcessing/bedStatistics/0/bedStatistics.dat",
+        "time alphaBed alphaEmulsion meanSolidsSpeed tensileToCompressive",
+        [
+            f"0.5 {' '.join(f'{v:g}' for v in bed)}",
+            f"1 {' '.join(f'{v:g}' for v in bed)}",
+        ],
+    )
+    return case
+
+
+@pytest.mark.parametrize(
+    ("fraction", "expected"),
+    [
+        (0.3, "bubbling"),
+        (0.79, "bubbling"),
+        (0.81, "bubblingClustering"),
+        (0.98, "bubblingClustering"),
+        (1.0, "bubblelessExpansion"),
+    ],
+)
+def test_classifier_on_synthetic_distributions(
+    tmp_path: Path, fraction: float, expected: str
+) -> None:
+    rng = np.random.default_rng(3)
+    # a uniform bed: 80 % of the bed cells at eps_s 0.40 to 0.42 (the study's case)
+    alpha = np.concatenate(
+        [rng.uniform(0.401, 0.419, 800), rng.uniform(0.38, 0.44, 200), np.zeros(300)]
+    )
+    case = _synthetic_case(
+        tmp_path, _rtau_samples(fraction), alpha, (0.41, 0.41, 0, 0.2)
+    )
+    r = analysis.analyse_case(case)
+    assert r.F_Rtau_lt_1 == pytest.approx(fraction, abs=1e-9)
+    assert r.alphaSpread is not None and r.alphaSpread <= 0.04
+    assert r.regime == expected
+    assert r.regime_source == "classifier"
+    assert "regime.dat" in r.missing
+
+
+def test_alpha_spread_separates_uniform_and_bubbling_beds() -> None:
+    upper = np.round(np.arange(1, 33) * 0.02, 2)
+    narrow = np.zeros(32)
+    narrow[20] = 80  # 0.40 - 0.42
+    narrow[19] = narrow[21] = 10
+    narrow[0] = 500  # freeboard, excluded
+    wide = np.zeros(32)
+    wide[5:30] = 4
+    s_narrow = regimes.alpha_spread(upper, narrow)
+    s_wide = regimes.alpha_spread(upper, wide)
+    assert s_narrow is not None and s_wide is not None
+    assert s_narrow == pytest.approx(0.0, abs=0.021)
+    assert s_wide > 0.3
+
+
+def test_fraction_from_series_instantaneous_and_cumulative() -> None:
+    t = [0.1, 0.2, 0.3, 0.4]
+    # instantaneous rows, constant sample count: plain mean over the window
+    assert regimes.fraction_from_series(t, [0.2, 0.4, 0.6, 0.8], [50] * 4) == (
+        pytest.approx(0.5)
+    )
+    assert regimes.fraction_from_series(
+        t, [0.2, 0.4, 0.6, 0.8], [50] * 4, average_from=0.3
+    ) == pytest.approx(0.7)
+    # running fraction with rising counts: the window is differenced out
+    n = [100, 200, 300, 400]
+    below = [10, 30, 120, 210]  # cumulative cells with R_tau < 1
+    f = [b / k for b, k in zip(below, n, strict=True)]
+    assert regimes.fraction_from_series(t, f, n) == pytest.approx(210 / 400)
+    assert regimes.fraction_from_series(t, f, n, average_from=0.3) == pytest.approx(
+        (210 - 30) / (400 - 200)
+    )
+    assert regimes.fraction_from_series(t, f, n, average_from=5.0) is None
+
+
+# ---------------------------------------------------------------------------
+# Output readers
+
+
+def test_series_merged_over_restarts_and_truncated_row_skipped(tmp_path: Path) -> None:
+    d = tmp_path / "postProcessing/shearYieldRatio"
+    _write(
+        d / "0/F.dat",
+        "time F_Rtau_lt_1 nSamples",
+        ["0.1 0.5 10", "0.2 0.5 10", "0.3 0.9 10"],
+    )
+    # restarted from 0.2: its rows supersede the first segment's from 0.2 on
+    _write(
+        d / "0.2/F.dat",
+        "time F_Rtau_lt_1 nSamples",
+        ["0.3 0.7 10", "0.4 0.7 10", "0.5 0."],
+    )
+    table = outputs.read_series(tmp_path, "F.dat")
+    assert table is not None
+    assert list(table.column("time")) == [0.1, 0.2, 0.3, 0.4]
+    assert list(table.column("F_Rtau_lt_1")) == [0.5, 0.5, 0.7, 0.7]
+    assert [p.parent.name for p in table.sources] == ["0", "0.2"]
+
+
+def test_regime_dat_last_line_is_the_verdict(tmp_path: Path) -> None:
+    header = (
+        "time regime F_Rtau_lt_1 alphaSpread alphaBed alphaEmulsion "
+        "meanSolidsSpeed tensileCellFraction"
+    )
+    _write(
+        tmp_path / "postProcessing/fluidizationRegime/0/regime.dat",
+        header,
+        [
+            "0.5 bubbling 0.4 0.3 0.45 0.55 0.05 0.01",
+            "1 bubblingClustering 0.85 0.3 0.45 0.55 0.04 0.1",
+        ],
+    )
+    r = analysis.analyse_case(tmp_path)
+    assert (r.regime, r.regime_source) == ("bubblingClustering", "regime.dat")
+    assert r.F_Rtau_lt_1 == pytest.approx(0.85)
+    assert r.tensileCellFraction == pytest.approx(0.1)
+
+
+def test_log_times(tmp_path: Path) -> None:
+    log = tmp_path / "log.x"
+    log.write_text(
+        "Time = 0.1\nExecutionTime = 1.5 s  ClockTime = 2 s\n\n"
+        "Time = 0.2\nExecutionTime = 3.25 s  ClockTime = 4 s\n\nTime = 0.3\n"
+    )
+    assert outputs.log_simulated_time(log) == pytest.approx(0.3)
+    assert outputs.log_execution_time(log) == pytest.approx(3.25)
+    assert outputs.log_simulated_time(tmp_path / "log.none") is None
+
+
+# ---------------------------------------------------------------------------
+# Values, points, entries
+
+
+def test_parse_values_lists_and_ranges() -> None:
+    assert study.parse_values("48,960,3840") == [48.0, 960.0, 3840.0]
+    assert study.parse_values("0:1:3") == [0.0, 0.5, 1.0]
+    assert study.parse_values("0.01:10:4:log") == [0.01, 0.1, 1.0, 10.0]
+    assert study.parse_values("0, 0.01:0.1:2:log, 0.1") == [0.0, 0.01, 0.1]
+    for bad in ("", "a", "1:2", "0:1:3:lin", "0:1:0", "0:1:3:log", "inf"):
+        with pytest.raises(study.StudyError):
+            study.parse_values(bad)
+
+
+def test_point_names_are_readable() -> None:
+    assert study.Point(960, 0.05, 5).name == "NBo960_aCoh0.05_u5"
+    assert study.Point(4.8, 0.003, 2).name == "NBo4.8_aCoh0.003_u2"
+    assert study.Point(0, 0, 5).name == "NBo0_aCoh0_u5"
+    points = study.make_points([48, 960], [0.01, 0.05], [5])
+    assert len({p.name for p in points}) == 4
+    with pytest.raises(study.StudyError):
+        study.make_points([-1], [0.01], [5])
+
+
+def test_set_entries_changes_the_dictionary(tmp_path: Path) -> None:
+    path = tmp_path / "cohesionParameters"
+    path.write_text((TEMPLATE / "constant/cohesionParameters").read_text())
+    study.set_entries(path, {"N_Bo": 3840.0, "alphaCoh1": 0.01, "uByUmf": 2.0})
+    back = FoamFile(path)
+    assert (back["N_Bo"], back["alphaCoh1"], back["uByUmf"]) == (3840, 0.01, 2)
+    assert "cohesive parameters" in path.read_text()  # comments kept
+
+
+def test_a_typo_in_a_parameter_name_is_an_error(tmp_path: Path) -> None:
+    path = tmp_path / "cohesionParameters"
+    path.write_text((TEMPLATE / "constant/cohesionParameters").read_text())
+    before = path.read_text()
+    with pytest.raises(study.MissingEntryError, match="'N_BO'.*N_Bo"):
+        study.set_entries(path, {"alphaCoh1": 0.1, "N_BO": 48.0})
+    assert path.read_text() == before  # nothing written, nothing added
+    assert "N_BO" not in FoamFile(path)
+
+
+def test_clone_point_sets_the_entries_and_end_time(tmp_path: Path) -> None:
+    point = study.Point(48, 0.3, 2)
+    dst = tmp_path / point.name
+    study.clone_point(TEMPLATE, dst, point, end=0.5)
+    params = FoamFile(dst / study.PARAMETERS_FILE)
+    assert (params["N_Bo"], params["alphaCoh1"], params["uByUmf"]) == (48, 0.3, 2)
+    control = FoamFile(dst / "system/controlDict")
+    assert (control["endTime"], control["startFrom"]) == (0.5, "startTime")
+    # the template itself is untouched
+    assert FoamFile(TEMPLATE / study.PARAMETERS_FILE)["N_Bo"] == 960
+
+
+def test_template_without_parameters_is_a_clear_error(tmp_path: Path) -> None:
+    bad = tmp_path / "bad"
+    (bad / "system").mkdir(parents=True)
+    (bad / "system/controlDict").write_text("application x;\nendTime 1;\n")
+    with pytest.raises(study.StudyError, match="cohesionParameters"):
+        study.check_template(bad)
+    (bad / "constant").mkdir()
+    (bad / "constant/cohesionParameters").write_text("N_Bo 1;\nalphaCoh1 0.1;\n")
+    with pytest.raises(study.MissingEntryError, match="uByUmf"):
+        study.check_template(bad)
+
+
+def test_commands(tmp_path: Path) -> None:
+    case = tmp_path / "c"
+    case.mkdir()
+    assert runner.fresh_commands(case, "app", 1) == [(["app"], "log.app")]
+    assert runner.fresh_commands(case, "app", 4)[-1] == (
+        ["mpirun", "-np", "4", "app", "-parallel"],
+        "log.app",
+    )
+    (case / "Allrun").write_text("#!/bin/sh\n")
+    assert runner.fresh_commands(case, "app", 1) == [
+        (["bash", "./Allrun"], "log.Allrun")
+    ]
+    (case / "processor0").mkdir()
+    (case / "processor1").mkdir()
+    (case / "log.app.resume-1").write_text("")
+    assert runner.resume_commands(case, "app") == [
+        (["mpirun", "-np", "2", "app", "-parallel"], "log.app.resume-2")
+    ]
+
+
+# ---------------------------------------------------------------------------
+# Running studies on the fake solver
+
+
+def run_cli(
+    args: list[str], cwd: Path, step_sleep: float = 0.0, timeout: float = 120
+) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [str(COHESIVEFOAM), *args],
+        cwd=cwd,
+        env=fake_env(step_sleep),
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        check=False,
+    )
+
+
+def read_csv(path: Path) -> dict[str, dict[str, str]]:
+    with path.open() as f:
+        return {row["name"]: row for row in csv.DictReader(f)}
+
+
+def fake_runs(case: Path) -> list[str]:
+    return (case / "fake-runs.txt").read_text().split("\n")[:-1]
+
+
+def test_end_to_end_four_points_concurrency_two(tmp_path: Path) -> None:
+    proc = run_cli(
+        [
+            "regime-map",
+            "--nbo",
+            "48,3840",
+            "--alpha-coh1",
+            "0.01,0.05",
+            "--u-ratio",
+            "5",
+            "--template",
+            str(TEMPLATE),
+            "--max-parallel",
+            "2",
+            "--end-time",
+            "0.5",
+            "--average-from",
+            "0.2",
+        ],
+        tmp_path,
+        step_sleep=0.03,
+    )
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    running = [int(m) for m in re.findall(r"running (\d+)", proc.stdout)]
+    assert max(running) == 2, proc.stdout  # two at once, never more
+    rows = read_csv(tmp_path / "regimeMap/regime-map.csv")
+    assert {n: r["regime"] for n, r in rows.items()} == {
+        "NBo48_aCoh0.01_u5": "bubbling",
+        "NBo48_aCoh0.05_u5": "bubbling",
+        "NBo3840_aCoh0.01_u5": "bubblingClustering",
+        "NBo3840_aCoh0.05_u5": "bubblelessExpansion",
+    }
+    assert all(r["status"] == "done" for r in rows.values())
+    assert all(float(r["latest_time"]) == 0.5 for r in rows.values())
+    data = json.loads((tmp_path / "regimeMap/regime-map.json").read_text())
+    evidence = {p["name"]: p for p in data["points"]}["NBo3840_aCoh0.05_u5"]
+    assert evidence["F_Rtau_lt_1"] == pytest.approx(1 - np.exp(-3840 * 0.05 / 20))
+    assert evidence["sources"]["F.dat"].endswith("shearYieldRatio/0/F.dat")
+    assert any("F = " in reason for reason in evidence["reasons"])
+    assert data["settings"]["average_from"] == 0.2
+    for name in rows:
+        case = tmp_path / "regimeMap" / name
+        assert FoamFile(case / "system/controlDict")["endTime"] == 0.5
+        assert fake_runs(case) == ["start 0"]
+    # plots of the study
+    assert run_cli(["plot", "regimeMap"], tmp_path).returncode == 0
+    for ext in ("png", "svg"):
+        assert (tmp_path / f"regimeMap/plots/regime-map.{ext}").stat().st_size > 1000
+
+
+def test_failed_point_is_kept_and_reported(tmp_path: Path) -> None:
+    args = [
+        "regime-map",
+        "--nbo",
+        "48,20000",
+        "--alpha-coh1",
+        "0.01",
+        "--template",
+        str(TEMPLATE),
+        "--max-parallel",
+        "2",
+        "--end-time",
+        "0.3",
+    ]
+    proc = run_cli(args, tmp_path)
+    assert proc.returncode == 1
+    assert "FAILED NBo20000_aCoh0.01_u5" in proc.stderr
+    rows = read_csv(tmp_path / "regimeMap/regime-map.csv")
+    bad = rows["NBo20000_aCoh0.01_u5"]
+    assert (bad["status"], bad["regime"]) == ("failed", "n/a")
+    assert "exit code 1" in bad["message"] and "fake divergence" in bad["message"]
+    log = tmp_path / "regimeMap/NBo20000_aCoh0.01_u5/log.fakeCohesiveFoam"
+    assert f"log: {log}" in bad["message"]
+    assert "FOAM FATAL ERROR" in log.read_text()
+    assert rows["NBo48_aCoh0.01_u5"]["status"] == "done"
+    manifest = json.loads((tmp_path / "regimeMap/study.json").read_text())
+    assert manifest["points"]["NBo20000_aCoh0.01_u5"]["status"] == "failed"
+    # rerun: the failed point stays failed (not rerun), nothing is dropped
+    again = run_cli(args, tmp_path)
+    assert again.returncode == 1
+    assert "failed earlier" in again.stdout
+    assert fake_runs(log.parent) == ["start 0"]
+    assert set(read_csv(tmp_path / "regimeMap/regime-map.csv")) == set(rows)
+    # on request it is retried, its earlier logs kept aside
+    retry = run_cli([*args, "--retry-failed"], tmp_path)
+    assert retry.returncode == 1
+    assert (log.parent / "logs.attempt1/log.fakeCohesiveFoam").is_file()
+
+
+def _wait_for(predicate: object, timeout: float) -> None:
+    assert callable(predicate)
+    t0 = time.monotonic()
+    while not predicate():
+        if time.monotonic() - t0 > timeout:
+            raise AssertionError("timed out waiting")
+        time.sleep(0.02)
+
+
+def test_interrupt_and_resume(tmp_path: Path) -> None:
+    """Ctrl-C in mid-sweep, then the same command: finished points are not
+    recomputed, interrupted ones continue from their latest time."""
+    args = [
+        "regime-map",
+        "--nbo",
+        "48,3840",
+        "--alpha-coh1",
+        "0.01,0.05",
+        "--template",
+        str(TEMPLATE),
+        "--max-parallel",
+        "2",
+        "--end-time",
+        "1",
+        "--progress",
+        "plain",
+    ]
+    study_dir = tmp_path / "regimeMap"
+    manifest_path = study_dir / "study.json"
+    proc = subprocess.Popen(
+        [str(COHESIVEFOAM), *args],
+        cwd=tmp_path,
+        env=fake_env(0.06),
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+
+    def mid_sweep() -> bool:
+        if not manifest_path.is_file():
+            return False
+        points = json.loads(manifest_path.read_text())["points"]
+        done = [n for n, p in points.items() if p.get("status") == "done"]
+        running = [n for n, p in points.items() if p.get("status") == "running"]
+        partial = [
+            n for n in running if 0.25 <= (outputs.latest_time(study_dir / n) or 0) < 1
+        ]
+        return len(done) >= 2 and bool(partial)
+
+    try:
+        _wait_for(mid_sweep, timeout=60)
+    finally:
+        proc.send_signal(signal.SIGINT)
+        out, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, out + err
+    assert "rerun the same command" in err
+    points = json.loads(manifest_path.read_text())["points"]
+    done = sorted(n for n, p in points.items() if p["status"] == "done")
+    cut = sorted(n for n, p in points.items() if p["status"] == "interrupted")
+    assert len(done) >= 2 and cut and len(done) + len(cut) <= 4
+    before: dict[str, tuple[float, int]] = {}  # points with results
+    unstarted: list[str] = []  # cut before their first write
+    for name in cut:
+        case = study_dir / name
+        latest = outputs.latest_time(case)
+        assert latest is not None and latest < 1
+        if latest > 0:
+            before[name] = (
+                latest,
+                (case / f"{latest:g}/alpha.particles").stat().st_mtime_ns,
+            )
+        else:
+            unstarted.append(name)
+    assert before, "no point was interrupted with results"
+    done_stamp = {
+        n: (study_dir / n / "1/alpha.particles").stat().st_mtime_ns for n in done
+    }
+
+    def log_sizes() -> dict[str, int]:
+        logs = {n: study_dir / n / "log.fakeCohesiveFoam" for n in cut}
+        return {n: p.stat().st_size if p.exists() else -1 for n, p in logs.items()}
+
+    # no fake solver survives the interrupt
+    time.sleep(0.3)
+    sizes = log_sizes()
+    time.sleep(0.3)
+    assert sizes == log_sizes()
+
+    again = run_cli(args, tmp_path, step_sleep=0.0)
+    assert again.returncode == 0, again.stdout + again.stderr
+    for name in done:  # not recomputed
+        assert fake_runs(study_dir / name) == ["start 0"]
+        assert (
+            study_dir / name / "1/alpha.particles"
+        ).stat().st_mtime_ns == done_stamp[name]
+        assert f"{name}: done earlier, skipped" in again.stdout
+    for name, (latest, mtime) in before.items():  # continued, nothing lost
+        case = study_dir / name
+        assert f"{name}: resumed from t = {latest:g}" in again.stdout
+        assert fake_runs(case) == ["start 0", f"start {latest:g}"]
+        assert (case / f"{latest:g}/alpha.particles").stat().st_mtime_ns == mtime
+        assert outputs.time_directories(case) == [0, 0.25, 0.5, 0.75, 1]
+        assert (case / "log.fakeCohesiveFoam.resume-1").is_file()
+        series = outputs.read_series(case, "F.dat")
+        assert series is not None
+        times = series.column("time")
+        assert np.allclose(times, np.arange(1, 21) * 0.05)  # no gap, no repeat
+        assert FoamFile(case / "system/controlDict")["startFrom"] == "latestTime"
+    for name in unstarted:  # nothing to keep: run from the start
+        assert fake_runs(study_dir / name) == ["start 0"]
+        assert outputs.latest_time(study_dir / name) == 1
+    rows = read_csv(study_dir / "regime-map.csv")
+    assert len(rows) == 4 and all(r["status"] == "done" for r in rows.values())
+
+
+def test_slurm_without_sbatch_is_a_clear_error(tmp_path: Path) -> None:
+    env = fake_env()
+    env["PATH"] = (
+        f"{FAKE_BIN}{os.pathsep}{Path(sys.executable).parent}{os.pathsep}/usr/bin:/bin"
+    )
+    if any((Path(d) / "sbatch").exists() for d in env["PATH"].split(os.pathsep)):
+        pytest.skip("sbatch is installed here")
+    proc = subprocess.run(
+        [
+            str(COHESIVEFOAM),
+            "regime-map",
+            "--nbo",
+            "48",
+            "--alpha-coh1",
+            "0.01",
+            "--template",
+            str(TEMPLATE),
+            "--slurm",
+        ],
+        cwd=tmp_path,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=60,
+        check=False,
+    )
+    assert proc.returncode == 2
+    assert "sbatch" in proc.stderr and "--slurm" in proc.stderr
+    assert not (tmp_path / "regimeMap").exists()
+
+
+def test_slurm_mode_submits_a_job_per_point(tmp_path: Path) -> None:
+    """With a stand-in sbatch that runs the job script where it is."""
+    bin_dir = tmp_path / "bin"
+    bin_dir.mkdir()
+    sbatch = bin_dir / "sbatch"
+    sbatch.write_text(
+        "#!/bin/bash\n"
+        'echo "$@" >> "$(dirname "$0")/sbatch-calls.txt"\n'
+        'for a in "$@"; do script="$a"; done\n'
+        "echo 4242\n"
+        'bash "$script"\n'
+    )
+    sbatch.chmod(0o755)
+    env = fake_env()
+    env["PATH"] = f"{bin_dir}{os.pathsep}{env['PATH']}"
+    proc = subprocess.run(
+        [
+            str(COHESIVEFOAM),
+            "regime-map",
+            "--nbo",
+            "48,3840",
+            "--alpha-coh1",
+            "0.01",
+            "--template",
+            str(TEMPLATE),
+            "--slurm",
+            "--partition",
+            "short",
+            "--time",
+            "0:10:00",
+            "--ranks",
+            "1",
+            "--end-time",
+            "0.25",
+        ],
+        cwd=tmp_path,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+    )
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    calls = (bin_dir / "sbatch-calls.txt").read_text().splitlines()
+    assert len(calls) == 2
+    assert all(
+        "--partition=short" in c and "--time=0:10:00" in c and "--wait" in c
+        for c in calls
+    )
+    rows = read_csv(tmp_path / "regimeMap/regime-map.csv")
+    assert {r["status"] for r in rows.values()} == {"done"}
+    assert (tmp_path / "regimeMap/NBo48_aCoh0.01_u5/cohesivefoam-job.sh").is_file()
+
+
+# ---------------------------------------------------------------------------
+# Progress display
+
+
+def test_progress_plain_and_live(tmp_path: Path) -> None:
+    case = tmp_path / "p"
+    case.mkdir()
+    (case / "log.app").write_text("Time = 0.1\n\nTime = 0.35\n")
+    plain_out = io.StringIO()
+    plain = runner.Progress(3, plain_out)
+    plain.started("p", case, "started")
+    plain.finished("p", "done")
+    assert plain_out.getvalue().splitlines() == [
+        "[done 0/3, running 1, failed 0] p: started",
+        "[done 1/3, running 0, failed 0] p: done",
+    ]
+    live_out = io.StringIO()
+    live = runner.LiveProgress(3, {"p": 1.0}, live_out)
+    live.started("p", case, "started")
+    block = live.block()
+    assert block[0].startswith("regime map: done 0/3, running 1, failed 0")
+    assert block[1] == "  p: t = 0.35 / 1 (35 %)"
+    live.redraw()
+    assert "\x1b[" in live_out.getvalue()  # redrawn in place
+
+
+# ---------------------------------------------------------------------------
+# Plots
+
+
+def _plot_study(tmp_path: Path) -> Path:
+    """A study directory with records (zero values included) and CDFs."""
+    study_dir = tmp_path / "study"
+    records = []
+    regime_of = {
+        (0, 0): "bubbling",
+        (48, 0.01): "bubbling",
+        (960, 0.05): "bubblingClustering",
+        (3840, 0.01): "bubblelessExpansion",
+    }
+    for u in (2.0, 5.0):
+        for (nbo, a), regime in regime_of.items():
+            point = study.Point(nbo, a, u)
+            case = study_dir / point.name
+            rng = np.random.default_rng(int(nbo))
+            _synthetic_case(
+                case,
+                _rtau_samples(0.5),
+                rng.uniform(0.3, 0.6, 500),
+                (0.45, 0.55, 0.05, 0.1),
+            )
+            rec = study.point_record(
+                point,
+                "done",
+                "",
+                case / "case",
+                analysis.CaseResult(
+                    regime=regime,
+                    Theta_mean=1e-3 * (1 + nbo / 1000),
+                    variance_axial=2e-3,
+                    variance_lateral=1e-3,
+                ),
+            )
+            records.append(rec)
+    records[-1]["status"] = "failed"
+    study.write_reports(study_dir, records, {})
+    return study_dir
+
+
+def test_plots(tmp_path: Path) -> None:
+    study_dir = _plot_study(tmp_path)
+    figures = plots.make_plots(study_dir)
+    for name in ("regime-map", "cdfs", "granular-temperature", "velocity-variance"):
+        for ext in ("png", "svg"):
+            assert (study_dir / "plots" / f"{name}.{ext}").stat().st_size > 1000
+    fig = figures["regime-map"]
+    panels = [ax for ax in fig.axes if ax.get_title()]
+    assert [ax.get_title() for ax in panels] == [
+        r"$u/u_\mathrm{mf}$ = 2",
+        r"$u/u_\mathrm{mf}$ = 5",
+    ]
+    for ax in panels:
+        assert (ax.get_xscale(), ax.get_yscale()) == ("log", "log")
+        assert "N_\\mathrm{Bo}" in ax.get_xlabel()
+        assert "alpha_\\mathrm{coh,1}" in ax.get_ylabel()
+        xlabels = [t.get_text() for t in ax.get_xticklabels()]
+        ylabels = [t.get_text() for t in ax.get_yticklabels()]
+        assert xlabels == ["0", "48", "960", "3840"]
+        assert ylabels == ["0", "0.01", "0.05"]
+        # zero sits one decade below the smallest positive value, past a break
+        assert ax.get_xticks()[0] == pytest.approx(1.0)
+        assert ax.get_yticks()[0] == pytest.approx(1e-3)
+        assert any(t.get_text() == "//" for t in ax.texts)
+    legend = panels[-1].get_legend()
+    assert legend is not None
+    assert [t.get_text() for t in legend.get_texts()] == [
+        "bubbling",
+        "bubbling-clustering",
+        "bubble-less expansion",
+        "stationary",
+        "failed",
+    ]
+    # one marker per point
+    assert sum(len(ax.collections) for ax in panels) == 8
+
+    ax_r, ax_a = figures["cdfs"].axes
+    assert ax_r.get_xscale() == "log" and "R_\\tau" in ax_r.get_xlabel()
+    assert (
+        len([ln for ln in ax_r.get_lines() if not ln.get_label().startswith("_")]) == 8
+    )
+    assert "varepsilon_s" in ax_a.get_xlabel()
+    ax_n, _ax_alpha = figures["granular-temperature"].axes
+    assert ax_n.get_xscale() == "log" and "Theta" in ax_n.get_ylabel()
+    assert ax_n.get_legend() is not None
+    # the failed point's value is not charted
+    drawn = np.concatenate(
+        [
+            ln.get_ydata()
+            for ln in ax_n.get_lines()
+            if not ln.get_label().startswith("_")
+        ]
+    )
+    assert len(drawn) == 7
+    var_lines = figures["velocity-variance"].axes[0].get_lines()
+    labels = [ln.get_label() for ln in var_lines]
+    assert any(lbl.startswith("axial") for lbl in labels)
+    assert any(lbl.startswith("lateral") for lbl in labels)
+
+
+def test_plot_without_study_is_a_clear_error(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(["plot", str(tmp_path)]) == 2
+    assert "regime-map.json" in capsys.readouterr().err
+
+
+# ---------------------------------------------------------------------------
+# Summary
+
+
+def test_summary_reports_values_and_missing_files(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    case = _synthetic_case(
+        tmp_path, _rtau_samples(0.9), np.full(100, 0.5), (0.45, 0.55, 0.02, 0.1)
+    )
+    (case / "system/controlDict").write_text(
+        "application fakeCohesiveFoam;\nendTime 1;\n"
+    )
+    (case / "log.fakeCohesiveFoam").write_text(
+        "Time = 0.5\nExecutionTime = 10 s  ClockTime = 11 s\n"
+    )
+    (case / "log.fakeCohesiveFoam.resume-1").write_text(
+        "Time = 1\nExecutionTime = 2.5 s  ClockTime = 3 s\n"
+    )
+    assert main(["summary", str(case)]) == 0
+    out = capsys.readouterr().out
+    lines = {
+        ln.split("  ", 1)[0].strip(): ln.split("  ", 1)[1].strip()
+        for ln in out.splitlines()
+    }
+    assert lines["regime"].startswith("bubblingClustering (classified")
+    assert lines["F(R_tau < 1)"] == "0.9000"
+    assert lines["bed eps_s"] == "0.4500"
+    assert lines["emulsion eps_s"] == "0.5500"
+    assert lines["mean solids speed [m/s]"] == "0.02"
+    assert lines["mean granular temperature [m2/s2]"].startswith("n/a (missing ")
+    assert (
+        "granularTemperatureAverage/<startTime>/Theta.dat"
+        in lines["mean granular temperature [m2/s2]"]
+    )
+    assert lines["wall time"] == "12.5 s over 2 runs"
+    assert str(case / "postProcessing/bedStatistics/0/bedStatistics.dat") in out
+    # nothing at all: every quantity n/a, naming its file
+    empty = tmp_path / "empty"
+    (empty / "system").mkdir(parents=True)
+    (empty / "system/controlDict").write_text("application fakeCohesiveFoam;\n")
+    text = summary.format_summary(summary.summary_lines(empty))
+    assert text.count("n/a (missing") >= 6
+    assert "log.fakeCohesiveFoam" in text
