@@ -1,0 +1,575 @@
+"""Tests of libcohesiveFunctionObjects.so (src/functionObjects).
+
+Synthetic checks run ``postProcess -func`` on time directories written here
+with known fields; in-run checks use the stock RAS fluidisedBed (6000 cells,
+kineticTheory: no Rtau there, so R_tau is taken from given fields).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import shutil
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+import pytest
+from conftest import FOAM_ENV, STOCK_TUTORIALS, TOP, Runner, copy_case
+
+FLUIDISED_BED = STOCK_TUTORIALS / "multiphase/twoPhaseEulerFoam/RAS/fluidisedBed"
+LIBS = 'libs ("libcohesiveFunctionObjects.so");'
+NCELLS = 6000
+
+# #includeFunc / postProcess -func find the project's templates through
+# WM_PROJECT_SITE (the project's etc/ as a site etc directory)
+SITE_ENV = {**FOAM_ENV, "WM_PROJECT_SITE": str(TOP)}
+
+
+@pytest.fixture(scope="session")
+def site_foam() -> Runner:
+    return Runner(SITE_ENV)
+
+
+@pytest.fixture(scope="session")
+def meshed_bed(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The stock fluidisedBed with its mesh and initial fields made."""
+    case = copy_case(FLUIDISED_BED, tmp_path_factory.mktemp("bed") / "base")
+    runner = Runner(FOAM_ENV)
+    runner(["blockMesh"], cwd=case, log="log.blockMesh")
+    shutil.copy(case / "0/alpha.particles.orig", case / "0/alpha.particles")
+    shutil.copy(case / "0/alpha.air.orig", case / "0/alpha.air")
+    runner(["setFields"], cwd=case, log="log.setFields")
+    return case
+
+
+def clone(meshed: Path, dst: Path) -> Path:
+    shutil.copytree(meshed, dst)
+    return dst
+
+
+# --------------------------------------------------------------------------
+# Case editing and output reading
+
+
+def set_control(case: Path, functions: str, **entries: str) -> None:
+    """Replace the functions of system/controlDict and set entries."""
+    path = case / "system/controlDict"
+    text = path.read_text()
+    text = text[: text.index("functions")]
+    for key, value in entries.items():
+        text, n = re.subn(rf"(?m)^{key}\s+[^;]*;", f"{key} {value};", text)
+        if n == 0:
+            text += f"\n{key} {value};\n"
+    path.write_text(text + "\nfunctions\n{\n" + functions + "\n}\n")
+
+
+def patches(case: Path) -> list[tuple[str, str]]:
+    text = (case / "constant/polyMesh/boundary").read_text()
+    return re.findall(r"(\w+)\s*\{\s*type\s+(\w+);", text)
+
+
+def write_field(
+    case: Path,
+    time: str,
+    name: str,
+    values: float | Sequence[float] | np.ndarray,
+    dims: str = "[0 0 0 0 0 0 0]",
+) -> None:
+    """Write a volScalarField/volVectorField with calculated patches."""
+    arr = np.asarray(values, dtype=float)
+    vector = arr.shape[-1:] == (3,)
+    cls = "volVectorField" if vector else "volScalarField"
+
+    def fmt(v: np.ndarray) -> str:
+        return (
+            "(" + " ".join(repr(float(x)) for x in v) + ")"
+            if vector
+            else repr(float(v))
+        )
+
+    if arr.ndim == (1 if vector else 0):
+        internal = f"uniform {fmt(arr)}"
+        zero = internal
+    else:
+        kind = "List<vector>" if vector else "List<scalar>"
+        body = "\n".join(fmt(v) for v in arr)
+        internal = f"nonuniform {kind} {len(arr)}\n(\n{body}\n)"
+        zero = "uniform (0 0 0)" if vector else "uniform 0"
+    bcs = "\n".join(
+        f"    {p} {{ type empty; }}"
+        if t == "empty"
+        else f"    {p} {{ type calculated; value {zero}; }}"
+        for p, t in patches(case)
+    )
+    (case / time).mkdir(exist_ok=True)
+    (case / time / name).write_text(
+        "FoamFile\n{\n    version 2.0;\n    format ascii;\n"
+        f"    class {cls};\n    object {name};\n}}\n"
+        f"dimensions {dims};\ninternalField {internal};\n"
+        f"boundaryField\n{{\n{bcs}\n}}\n"
+    )
+
+
+def read_dat(path: Path) -> tuple[list[str], list[list[str]]]:
+    lines = path.read_text().splitlines()
+    assert lines[0].startswith("#"), path
+    rows = [ln.split() for ln in lines[1:] if ln.strip()]
+    return lines[0][1:].split(), rows
+
+
+def last_row(path: Path) -> dict[str, float]:
+    header, rows = read_dat(path)
+    return {k: float(v) for k, v in zip(header, rows[-1]) if k != "regime"}
+
+
+def out(case: Path, name: str, fname: str, start: str = "0") -> Path:
+    return case / "postProcessing" / name / start / fname
+
+
+# --------------------------------------------------------------------------
+# Synthetic postProcess checks
+
+TIMES = ["1", "2", "3", "4"]
+
+
+@pytest.fixture()
+def synthetic(meshed_bed: Path, tmp_path: Path) -> Path:
+    """Saved times 1..4 with prescribed fields (bed fully at eps_s 0.5/0.25).
+
+    U alternates between (1 3 0) and (0 1 0) with eps_s 0.5 and 0.25;
+    Theta = 0.01 t; Rtau = 0.5 at odd, 2 at even times; pTensile = -1,
+    pCompressive = 4.
+    """
+    case = clone(meshed_bed, tmp_path / "synthetic")
+    for i, t in enumerate(TIMES):
+        even = i % 2 == 1
+        write_field(case, t, "alpha.particles", 0.25 if even else 0.5)
+        write_field(
+            case, t, "U.particles", [0, 1, 0] if even else [1, 3, 0], "[0 1 -1 0 0 0 0]"
+        )
+        write_field(case, t, "Theta.particles", 0.01 * float(t), "[0 2 -2 0 0 0 0]")
+        write_field(case, t, "Rtau.particles", 2.0 if even else 0.5)
+        write_field(case, t, "pTensile.particles", -1.0, "[1 -1 -2 0 0 0 0]")
+        write_field(case, t, "pCompressive.particles", 4.0, "[1 -1 -2 0 0 0 0]")
+    return case
+
+
+def post(runner: Runner, case: Path, func: str, *extra: str) -> None:
+    runner(
+        ["postProcess", "-func", func, "-noZero", *extra], cwd=case, log=f"log.{func}"
+    )
+
+
+def test_variance_of_alternating_velocity(site_foam: Runner, synthetic: Path) -> None:
+    post(site_foam, synthetic, "solidsVelocityVariance")
+    # weights 0.5, 0.25: U_s = (2/3, 7/3); var = w1 w2/(w1+w2)^2 d^2, d = (1, 2)
+    c = 0.5 * 0.25 / 0.75**2
+    row = last_row(out(synthetic, "solidsVelocityVariance", "variance.dat"))
+    assert row["axial"] == pytest.approx(4 * c, rel=1e-10)
+    assert row["lateral"] == pytest.approx(c, rel=1e-10)
+    # the per-cell fields are written at the last time
+    umean = (synthetic / "4" / "solidsVelocityVariance:UMean").read_text()
+    m = re.search(r"internalField\s+uniform\s+\(([^)]*)\)", umean)
+    assert m is not None, umean[:400]
+    assert [float(v) for v in m.group(1).split()] == pytest.approx(
+        [2 / 3, 7 / 3, 0], abs=1e-14
+    )
+    var = (synthetic / "4" / "solidsVelocityVariance:UVariance").read_text()
+    m = re.search(r"internalField\s+uniform\s+\(([^)]*)\)", var)
+    assert m is not None, var[:400]
+    # xx xy xz yy yz zz
+    assert [float(v) for v in m.group(1).split()] == pytest.approx(
+        [c, 2 * c, 0, 4 * c, 0, 0], abs=1e-14
+    )
+
+
+def test_granular_temperature_mean(site_foam: Runner, synthetic: Path) -> None:
+    post(site_foam, synthetic, "granularTemperatureAverage")
+    header, rows = read_dat(out(synthetic, "granularTemperatureAverage", "Theta.dat"))
+    assert header == ["time", "Theta_instant", "Theta_mean"]
+    assert [r[0] for r in rows] == TIMES
+    w = np.array([0.5, 0.25, 0.5, 0.25])
+    theta = 0.01 * np.arange(1, 5)
+    expected = np.cumsum(w * theta) / np.cumsum(w)
+    assert [float(r[1]) for r in rows] == pytest.approx(theta, rel=1e-10)
+    assert [float(r[2]) for r in rows] == pytest.approx(expected, rel=1e-10)
+
+
+def test_uniform_rtau_gives_step_cdf(site_foam: Runner, synthetic: Path) -> None:
+    post(site_foam, synthetic, "shearYieldRatio")
+    header, rows = read_dat(out(synthetic, "shearYieldRatio", "F.dat"))
+    assert header == ["time", "F_Rtau_lt_1", "nSamples"]
+    assert [float(r[1]) for r in rows] == pytest.approx([1, 0.5, 2 / 3, 0.5])
+    assert [float(r[2]) for r in rows] == [1, 2, 3, 4]
+    header, rows = read_dat(out(synthetic, "shearYieldRatio", "RtauCDF.dat"))
+    assert header == ["Rtau_upper", "count", "CDF"]
+    assert len(rows) == 80 + 2
+    upper = np.array([float(r[0]) for r in rows])
+    count = np.array([float(r[1]) for r in rows])
+    cdf = np.array([float(r[2]) for r in rows])
+    assert upper[0] == pytest.approx(1e-4) and upper[-2] == pytest.approx(1e4)
+    assert math.isinf(upper[-1])
+    assert count.sum() == 4 * NCELLS
+    # two steps: half of the samples at 0.5, half at 2
+    assert set(np.nonzero(count)[0]) == {
+        int(np.searchsorted(upper, 0.5, side="right")),
+        int(np.searchsorted(upper, 2.0, side="right")),
+    }
+    assert cdf[upper < 0.5].max(initial=0) == 0
+    assert cdf[(upper > 0.5) & (upper < 2)] == pytest.approx(0.5)
+    assert cdf[-1] == pytest.approx(1)
+
+
+def test_bed_statistics_and_regime(site_foam: Runner, synthetic: Path) -> None:
+    post(site_foam, synthetic, "bedStatistics")
+    row = last_row(out(synthetic, "bedStatistics", "bedStatistics.dat"))
+    assert row["alphaBed"] == pytest.approx(0.375, rel=1e-10)
+    # emulsion (eps_s >= 0.3): only the eps_s = 0.5 samples
+    assert row["alphaEmulsion"] == pytest.approx(0.5, rel=1e-10)
+    speed = (0.5 * math.sqrt(10) + 0.25 * 1) / 0.75
+    assert row["meanSolidsSpeed"] == pytest.approx(speed, rel=1e-10)
+    assert row["tensileToCompressive"] == pytest.approx(0.25, rel=1e-10)
+    _, prof = read_dat(out(synthetic, "bedStatistics", "alphaProfile.dat"))
+    assert len(prof) == 50
+    assert [float(r[1]) for r in prof] == pytest.approx([0.375] * 50, rel=1e-10)
+    _, cdf = read_dat(out(synthetic, "bedStatistics", "alphaCDF.dat"))
+    counts = {i: float(r[1]) for i, r in enumerate(cdf) if float(r[1]) > 0}
+    assert counts == {25: 2 * NCELLS, 50: 2 * NCELLS}
+    voidage = (synthetic / "4" / "bedStatistics:voidageMean").read_text()
+    assert re.search(r"internalField\s+uniform 0.625;", voidage), voidage[:400]
+
+    post(site_foam, synthetic, "fluidizationRegime")
+    header, rows = read_dat(out(synthetic, "fluidizationRegime", "regime.dat"))
+    assert header[:3] == ["time", "regime", "F_Rtau_lt_1"]
+    # F = 1 after the first sample, but the bed moves: not bubble-less
+    assert rows[0][1] == "bubblingClustering"
+    assert rows[-1][1] == "bubbling"  # F = 0.5
+    assert float(rows[-1][3]) == pytest.approx(0.125, rel=1e-10)  # eps_s std
+
+
+@pytest.mark.parametrize(
+    ("rtau", "u", "ptensile", "expected"),
+    [
+        (0.5, [0, 0, 0], -1.0, "bubblelessExpansion"),
+        (0.5, [0, 0, 0], -5.0, "stationary"),
+        (0.5, [0, 0.5, 0], -1.0, "bubblingClustering"),
+        (3.0, [0, 0.5, 0], -1.0, "bubbling"),
+    ],
+)
+def test_regime_classes(
+    site_foam: Runner,
+    meshed_bed: Path,
+    tmp_path: Path,
+    rtau: float,
+    u: list[float],
+    ptensile: float,
+    expected: str,
+) -> None:
+    case = clone(meshed_bed, tmp_path / "regime")
+    for t in ["1", "2"]:
+        write_field(case, t, "alpha.particles", 0.41)
+        write_field(case, t, "U.particles", u, "[0 1 -1 0 0 0 0]")
+        write_field(case, t, "Rtau.particles", rtau)
+        write_field(case, t, "pTensile.particles", ptensile, "[1 -1 -2 0 0 0 0]")
+        write_field(case, t, "pCompressive.particles", 4.0, "[1 -1 -2 0 0 0 0]")
+    post(site_foam, case, "fluidizationRegime")
+    _, rows = read_dat(out(case, "fluidizationRegime", "regime.dat"))
+    assert [r[1] for r in rows] == [expected, expected]
+    assert float(rows[-1][-1]) == (1.0 if ptensile < -4 else 0.0)
+
+
+# --------------------------------------------------------------------------
+# Serial versus parallel
+
+ALL_FUNCS = [
+    "shearYieldRatio",
+    "solidsVelocityVariance",
+    "granularTemperatureAverage",
+    "bedStatistics",
+    "fluidizationRegime",
+]
+DAT_FILES = {
+    "shearYieldRatio": ["F.dat", "RtauCDF.dat"],
+    "solidsVelocityVariance": ["variance.dat"],
+    "granularTemperatureAverage": ["Theta.dat"],
+    "bedStatistics": ["bedStatistics.dat", "alphaProfile.dat", "alphaCDF.dat"],
+    "fluidizationRegime": ["regime.dat"],
+}
+
+
+def numeric(rows: list[list[str]]) -> np.ndarray:
+    return np.array([[float(v) for v in r if not v.isalpha()] for r in rows])
+
+
+def assert_same_outputs(
+    a: Path, b: Path, rtol: float, names: Sequence[str] = ALL_FUNCS
+) -> None:
+    for func in names:
+        for fname in DAT_FILES[func]:
+            ha, ra = read_dat(out(a, func, fname))
+            hb, rb = read_dat(out(b, func, fname))
+            assert ha == hb
+            assert [r[1] for r in ra if r[1].isalpha()] == [
+                r[1] for r in rb if r[1].isalpha()
+            ]
+            np.testing.assert_allclose(
+                numeric(ra),
+                numeric(rb),
+                rtol=rtol,
+                atol=1e-300,
+                err_msg=f"{func}/{fname}",
+            )
+
+
+@pytest.mark.parallel
+def test_serial_equals_parallel(
+    site_foam: Runner, meshed_bed: Path, tmp_path: Path
+) -> None:
+    rng = np.random.default_rng(5)
+    case = clone(meshed_bed, tmp_path / "random")
+    for t in TIMES:
+        write_field(case, t, "alpha.particles", rng.uniform(0, 0.6, NCELLS))
+        write_field(
+            case,
+            t,
+            "U.particles",
+            rng.normal(0, 0.3, (NCELLS, 3)) * [1, 1, 0],
+            "[0 1 -1 0 0 0 0]",
+        )
+        write_field(
+            case, t, "Theta.particles", rng.uniform(0, 1e-3, NCELLS), "[0 2 -2 0 0 0 0]"
+        )
+        write_field(case, t, "Rtau.particles", 10 ** rng.uniform(-3, 3, NCELLS))
+        write_field(
+            case,
+            t,
+            "pTensile.particles",
+            -rng.uniform(0, 2, NCELLS),
+            "[1 -1 -2 0 0 0 0]",
+        )
+        write_field(
+            case,
+            t,
+            "pCompressive.particles",
+            rng.uniform(0, 3, NCELLS),
+            "[1 -1 -2 0 0 0 0]",
+        )
+    par = clone(case, tmp_path / "random-parallel")
+    (par / "system/decomposeParDict").write_text(
+        "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
+        "numberOfSubdomains 2;\nmethod simple;\n"
+        "coeffs { n (2 1 1); }\nsimpleCoeffs { n (2 1 1); delta 0.001; }\n"
+    )
+    site_foam(["decomposePar", "-time", "1:4"], cwd=par, log="log.decomposePar")
+    for func in ALL_FUNCS:
+        post(site_foam, case, func)
+        site_foam(
+            [
+                "mpirun",
+                "--allow-run-as-root",
+                "--oversubscribe",
+                "-np",
+                "2",
+                "postProcess",
+                "-func",
+                func,
+                "-noZero",
+                "-parallel",
+            ],
+            cwd=par,
+            log=f"log.{func}",
+        )
+    assert_same_outputs(case, par, rtol=1e-11)
+
+
+# --------------------------------------------------------------------------
+# In-run: restart continuity and postProcess equality on the stock bed
+
+IN_RUN = """
+    #includeFunc solidsVelocityVariance
+    #includeFunc granularTemperatureAverage
+    #includeFunc bedStatistics
+    shearYieldRatio
+    {
+        #includeEtc "caseDicts/postProcessing/shearYieldRatio"
+        tauShear Theta.particles;
+        tauYield nut.particles;
+    }
+    fluidizationRegime
+    {
+        #includeEtc "caseDicts/postProcessing/fluidizationRegime"
+        tauShear Theta.particles;
+        tauYield nut.particles;
+    }
+"""
+
+# Restart-state dictionaries compared between the runs
+STATE_KEYS = [
+    "nSamples",
+    "sumAlphaThetaV",
+    "sumAlphaV",
+    "sums",
+    "alphaCounts",
+    "counts",
+    "nBelowOne",
+    "nBed",
+    "alphaMean",
+    "alphaM2",
+]
+
+
+def state_numbers(case: Path, time: str) -> dict[str, np.ndarray]:
+    text = (
+        case / time / "uniform/functionObjects/functionObjectProperties"
+    ).read_text()
+    found: dict[str, np.ndarray] = {}
+    for block in re.finditer(r"(?m)^(\w+)\s*\{([^}]*)\}", text):
+        for key, value in re.findall(r"(?m)^\s*(\w+)\s+([^;]*);", block.group(2)):
+            if key in STATE_KEYS:
+                nums = re.sub(r"^\d+\s*\(", "", value).strip("() ")
+                found[f"{block.group(1)}.{key}"] = np.array(
+                    [float(v) for v in nums.split()]
+                )
+    return found
+
+
+@pytest.mark.slow
+def test_restart_continuity(
+    site_foam: Runner, meshed_bed: Path, tmp_path: Path
+) -> None:
+    """0 -> T equals 0 -> T/2 -> T (binary fields: the solver restarts exactly)."""
+    full = clone(meshed_bed, tmp_path / "full")
+    set_control(
+        full, IN_RUN, endTime="0.01", writeInterval="0.005", writeFormat="binary"
+    )
+    halves = clone(full, tmp_path / "halves")
+    site_foam(["twoPhaseEulerFoam"], cwd=full, log="log.run")
+
+    set_control(
+        halves, IN_RUN, endTime="0.005", writeInterval="0.005", writeFormat="binary"
+    )
+    site_foam(["twoPhaseEulerFoam"], cwd=halves, log="log.run1")
+    set_control(
+        halves,
+        IN_RUN,
+        endTime="0.01",
+        writeInterval="0.005",
+        writeFormat="binary",
+        startFrom="latestTime",
+    )
+    run2 = site_foam(["twoPhaseEulerFoam"], cwd=halves, log="log.run2")
+    assert "restarting" in run2.stdout
+
+    a, b = state_numbers(full, "0.01"), state_numbers(halves, "0.01")
+    assert set(a) == set(b) and len(a) >= 15
+    for key in a:
+        np.testing.assert_allclose(b[key], a[key], rtol=1e-9, atol=1e-300, err_msg=key)
+    for func in [
+        "solidsVelocityVariance",
+        "bedStatistics",
+        "granularTemperatureAverage",
+        "shearYieldRatio",
+    ]:
+        ra = last_row(out(full, func, DAT_FILES[func][0]))
+        rb = last_row(out(halves, func, DAT_FILES[func][0], start="0.005"))
+        assert ra.keys() == rb.keys()
+        for key in ra:
+            assert rb[key] == pytest.approx(ra[key], rel=1e-9), (func, key)
+    _, rows = read_dat(out(halves, "shearYieldRatio", "F.dat", start="0.005"))
+    assert rows[-1][2] == "50"
+
+
+@pytest.mark.slow
+def test_postprocess_equals_in_run(
+    site_foam: Runner, meshed_bed: Path, tmp_path: Path
+) -> None:
+    """Objects sampling at write times in-run = postProcess -func on those times."""
+    case = clone(meshed_bed, tmp_path / "inrun")
+    funcs = "\n".join(
+        f'    {f} {{ #includeEtc "caseDicts/postProcessing/{f}" executeControl writeTime;'
+        + (
+            " tauShear Theta.particles; tauYield nut.particles;"
+            if f in ("shearYieldRatio", "fluidizationRegime")
+            else ""
+        )
+        + " }"
+        for f in ALL_FUNCS
+    )
+    set_control(
+        case, funcs, endTime="0.01", writeInterval="0.0025", writeFormat="binary"
+    )
+    site_foam(["twoPhaseEulerFoam"], cwd=case, log="log.run")
+    post_case = tmp_path / "post"
+    shutil.copytree(case, post_case)
+    shutil.rmtree(post_case / "postProcessing")
+    (post_case / "system/controlDict").write_text(
+        (post_case / "system/controlDict")
+        .read_text()
+        .replace("functions\n{", "functions0\n{")
+    )
+    for func in ALL_FUNCS:
+        args = ["postProcess", "-func", func, "-noZero"]
+        if func in ("shearYieldRatio", "fluidizationRegime"):
+            args = [
+                "postProcess",
+                "-func",
+                f"{func}(tauShear=Theta.particles,tauYield=nut.particles)",
+                "-noZero",
+            ]
+        site_foam(args, cwd=post_case, log=f"log.{func}")
+    # the argument form gives the object a longer name: move it back
+    for func in ("shearYieldRatio", "fluidizationRegime"):
+        src = (
+            post_case
+            / "postProcessing"
+            / f"{func}(tauShear=Theta.particles,tauYield=nut.particles)"
+        )
+        src.rename(post_case / "postProcessing" / func)
+    _, rows = read_dat(out(case, "granularTemperatureAverage", "Theta.dat"))
+    assert [r[0] for r in rows] == ["0.0025", "0.005", "0.0075", "0.01"]
+    assert_same_outputs(case, post_case, rtol=1e-10)
+
+
+# --------------------------------------------------------------------------
+# Configuration errors: fatal, naming the entry
+
+
+@pytest.mark.parametrize(
+    ("func", "entries", "named"),
+    [
+        ("bedStatistics", "phase gas2;", "phase"),
+        ("shearYieldRatio", "", "Rtau"),
+        ("shearYieldRatio", "tauShear Theta.particles;", "tauYield"),
+        (
+            "shearYieldRatio",
+            "tauShear Theta.particles; tauYield nut.particles; RtauMax 1e-5;",
+            "RtauMax",
+        ),
+        ("granularTemperatureAverage", "Theta missingTheta;", "Theta"),
+        ("fluidizationRegime", "FBubbling 1.5;", "FBubbling"),
+        ("fluidizationRegime", "FBubbleless 0.5;", "FBubbleless"),
+        ("bedStatistics", "timeStart 1; timeEnd 0.5;", "timeStart"),
+        ("bedStatistics", "nHeightBins 0;", "nHeightBins"),
+        ("solidsVelocityVariance", "U Ubogus;", "U"),
+    ],
+)
+def test_configuration_errors(
+    site_foam: Runner,
+    meshed_bed: Path,
+    tmp_path: Path,
+    func: str,
+    entries: str,
+    named: str,
+) -> None:
+    case = clone(meshed_bed, tmp_path / "bad")
+    set_control(
+        case,
+        f'    {func} {{ #includeEtc "caseDicts/postProcessing/{func}" {entries} }}',
+        endTime="0.0004",
+    )
+    proc = site_foam(["twoPhaseEulerFoam"], cwd=case, log="log.run", check=False)
+    assert proc.returncode != 0
+    text = proc.stdout + proc.stderr
+    assert "FATAL IO ERROR" in text
+    assert re.search(rf"Entry {named}\b", text), text[-2000:]
