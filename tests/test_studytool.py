@@ -13,6 +13,7 @@ import io
 import json
 import os
 import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -333,9 +334,9 @@ def test_point_names_are_readable() -> None:
 def test_set_entries_changes_the_dictionary(tmp_path: Path) -> None:
     path = tmp_path / "cohesionParameters"
     path.write_text((TEMPLATE / "constant/cohesionParameters").read_text())
-    study.set_entries(path, {"N_Bo": 3840.0, "alphaCoh1": 0.01, "uByUmf": 2.0})
+    study.set_entries(path, {"N_Bo": 3840.0, "alphaCoh1": 0.01, "UbyUmf": 2.0})
     back = FoamFile(path)
-    assert (back["N_Bo"], back["alphaCoh1"], back["uByUmf"]) == (3840, 0.01, 2)
+    assert (back["N_Bo"], back["alphaCoh1"], back["UbyUmf"]) == (3840, 0.01, 2)
     assert "cohesive parameters" in path.read_text()  # comments kept
 
 
@@ -354,7 +355,7 @@ def test_clone_point_sets_the_entries_and_end_time(tmp_path: Path) -> None:
     dst = tmp_path / point.name
     study.clone_point(TEMPLATE, dst, point, end=0.5)
     params = FoamFile(dst / study.PARAMETERS_FILE)
-    assert (params["N_Bo"], params["alphaCoh1"], params["uByUmf"]) == (48, 0.3, 2)
+    assert (params["N_Bo"], params["alphaCoh1"], params["UbyUmf"]) == (48, 0.3, 2)
     control = FoamFile(dst / "system/controlDict")
     assert (control["endTime"], control["startFrom"]) == (0.5, "startTime")
     # the template itself is untouched
@@ -369,7 +370,7 @@ def test_template_without_parameters_is_a_clear_error(tmp_path: Path) -> None:
         study.check_template(bad)
     (bad / "constant").mkdir()
     (bad / "constant/cohesionParameters").write_text("N_Bo 1;\nalphaCoh1 0.1;\n")
-    with pytest.raises(study.MissingEntryError, match="uByUmf"):
+    with pytest.raises(study.MissingEntryError, match="UbyUmf"):
         study.check_template(bad)
 
 
@@ -889,3 +890,44 @@ def test_summary_reports_values_and_missing_files(
     text = summary.format_summary(summary.summary_lines(empty))
     assert text.count("n/a (missing") >= 6
     assert "log.fakeCohesiveFoam" in text
+
+
+# ---------------------------------------------------------------------------
+# Templates
+
+
+def test_clone_links_the_tutorial_siblings_and_runs_allclean(tmp_path: Path) -> None:
+    tutorials = tmp_path / "tutorials"
+    template = tutorials / "bed"
+    shutil.copytree(TEMPLATE, template)
+    (tutorials / "common").mkdir()
+    (tutorials / "common/RunFunctions").write_text("shared=1\n")
+    (template / "Allclean").write_text(
+        '#!/bin/bash\ncd "${0%/*}" || exit 1\n. ../common/RunFunctions\n'
+        'rm -rf stale; echo "$CLEAN_MARK $shared" > cleaned\n'
+    )
+    (template / "Allclean").chmod(0o755)
+    (template / "stale").mkdir()
+    dst = tmp_path / "study" / "NBo48_aCoh0.01_u5"
+    env = dict(os.environ, CLEAN_MARK="env-passed")
+    study.clone_point(template, dst, study.Point(48, 0.01, 5), 0.5, env=env)
+    assert (tmp_path / "study/common").resolve() == (tutorials / "common").resolve()
+    assert (dst / "cleaned").read_text() == "env-passed 1\n"
+    assert not (dst / "stale").exists() and (template / "stale").exists()
+    # a failing Allclean is an error with its output
+    (template / "Allclean").write_text("#!/bin/bash\necho broken >&2\nexit 3\n")
+    with pytest.raises(study.StudyError, match=r"exited 3:\nbroken"):
+        study.clone_point(template, dst, study.Point(48, 0.01, 5), 0.5, env=env)
+
+
+@pytest.mark.skipif(
+    not (study.DEFAULT_TEMPLATE / study.PARAMETERS_FILE).is_file(),
+    reason="the liBed2D tutorial has no constant/cohesionParameters yet",
+)
+def test_default_template_has_the_parameters(tmp_path: Path) -> None:
+    study.check_template(study.DEFAULT_TEMPLATE)
+    copy = tmp_path / "cohesionParameters"
+    shutil.copy(study.DEFAULT_TEMPLATE / study.PARAMETERS_FILE, copy)
+    study.set_entries(copy, study.Point(3840, 0.3, 2).entries())
+    back = FoamFile(copy)
+    assert (back["N_Bo"], back["alphaCoh1"], back["UbyUmf"]) == (3840, 0.3, 2)

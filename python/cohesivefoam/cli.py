@@ -12,7 +12,12 @@ import os
 import sys
 from pathlib import Path
 
-from cohesivefoam.study import DEFAULT_TEMPLATE, PARAMETERS_FILE, StudyError
+from cohesivefoam.study import (
+    DEFAULT_ENTRIES,
+    DEFAULT_TEMPLATE,
+    PARAMETERS_FILE,
+    StudyError,
+)
 
 
 def _values(text: str) -> list[float]:
@@ -64,7 +69,13 @@ def _regime_map_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--parameters-file",
         default=PARAMETERS_FILE,
-        help=f"template file with N_Bo, alphaCoh1, uByUmf (default {PARAMETERS_FILE})",
+        help=f"template file with the parameters (default {PARAMETERS_FILE})",
+    )
+    p.add_argument(
+        "--entry-names",
+        default=",".join(DEFAULT_ENTRIES),
+        help="names of the N_Bo, alpha_coh,1 and u/u_mf entries in the parameters "
+        f"file (default {','.join(DEFAULT_ENTRIES)})",
     )
     p.add_argument(
         "--end-time",
@@ -135,6 +146,9 @@ def _run_regime_map(args: argparse.Namespace) -> int:
     thresholds = Thresholds(
         **{k[3:]: v for k, v in vars(args).items() if k.startswith("th_")}
     )
+    names = tuple(n.strip() for n in args.entry_names.split(","))
+    if len(names) != 3 or not all(names):
+        raise StudyError(f"--entry-names needs three names, got {args.entry_names!r}")
     settings = StudySettings(
         template=args.template,
         study_dir=args.study_dir,
@@ -142,6 +156,7 @@ def _run_regime_map(args: argparse.Namespace) -> int:
         end_time=args.end_time,
         average_from=args.average_from,
         parameters_file=args.parameters_file,
+        entry_names=(names[0], names[1], names[2]),
         thresholds=thresholds,
     )
     slurm = (

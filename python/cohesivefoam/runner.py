@@ -57,6 +57,7 @@ class StudySettings:
     end_time: float | None = None
     average_from: float | None = None
     parameters_file: str = study.PARAMETERS_FILE
+    entry_names: tuple[str, str, str] = study.DEFAULT_ENTRIES
     thresholds: Thresholds = field(default_factory=Thresholds)
 
     def as_dict(self) -> dict[str, Any]:
@@ -65,6 +66,7 @@ class StudySettings:
             "end_time": self.end_time,
             "average_from": self.average_from,
             "parameters_file": self.parameters_file,
+            "entry_names": list(self.entry_names),
             "N_Bo": sorted({p.nbo for p in self.points}),
             "alphaCoh1": sorted({p.alpha_coh1 for p in self.points}),
             "uByUmf": sorted({p.u_ratio for p in self.points}),
@@ -119,6 +121,10 @@ def fresh_commands(case: Path, app: str, ranks: int) -> list[Command]:
     allrun = case / "Allrun"
     if allrun.is_file():
         argv = ["./Allrun"] if os.access(allrun, os.X_OK) else ["bash", "./Allrun"]
+        if "parseRunOptions" in allrun.read_text(errors="replace"):
+            # the cohesiveFluidisedBed tutorials' options: ranks of parallel
+            # variants (default: every core), ignored by serial ones
+            argv += ["-np", str(ranks)]
         return [(argv, "log.Allrun")]
     if ranks > 1:
         return [
@@ -368,7 +374,13 @@ class StudyRunner:
             previous = [p for p in case.glob("log.*")] if case.is_dir() else []
             kept = {p.name: p.read_bytes() for p in previous}
             study.clone_point(
-                self.s.template, case, point, self.s.end_time, self.s.parameters_file
+                self.s.template,
+                case,
+                point,
+                self.s.end_time,
+                self.s.parameters_file,
+                self.s.entry_names,
+                self.env,
             )
             if kept:
                 done_attempts = self.manifest.points.get(point.name, {}).get(
@@ -496,7 +508,9 @@ class StudyRunner:
         return Progress(total)
 
     def run(self) -> StudyOutcome:
-        study.check_template(self.s.template, self.s.parameters_file)
+        study.check_template(
+            self.s.template, self.s.parameters_file, self.s.entry_names
+        )
         if self.o.slurm is not None and shutil.which("sbatch") is None:
             raise StudyError(
                 "--slurm: no 'sbatch' on PATH (is this a Slurm login node?); "

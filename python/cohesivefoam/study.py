@@ -15,7 +15,9 @@ import itertools
 import json
 import math
 import os
+import re
 import shutil
+import subprocess
 import tempfile
 import time
 from collections.abc import Iterator, Sequence
@@ -32,7 +34,8 @@ from cohesivefoam.analysis import CaseResult
 PARAMETERS_FILE = "constant/cohesionParameters"
 ENTRY_NBO = "N_Bo"
 ENTRY_ALPHA_COH1 = "alphaCoh1"
-ENTRY_U_RATIO = "uByUmf"
+ENTRY_U_RATIO = "UbyUmf"  # the spelling of tutorials/cohesiveFluidisedBed
+DEFAULT_ENTRIES: tuple[str, str, str] = (ENTRY_NBO, ENTRY_ALPHA_COH1, ENTRY_U_RATIO)
 
 MANIFEST = "study.json"
 DONE_MARKER = ".cohesivefoam-done"
@@ -131,12 +134,11 @@ class Point:
             f"_u{format_value(self.u_ratio)}"
         )
 
-    def entries(self) -> dict[str, float]:
-        return {
-            ENTRY_NBO: self.nbo,
-            ENTRY_ALPHA_COH1: self.alpha_coh1,
-            ENTRY_U_RATIO: self.u_ratio,
-        }
+    def entries(
+        self, names: tuple[str, str, str] = DEFAULT_ENTRIES
+    ) -> dict[str, float | str]:
+        """The point's dictionary entries (names: N_Bo, alpha_coh,1, u/u_mf)."""
+        return dict(zip(names, (self.nbo, self.alpha_coh1, self.u_ratio), strict=True))
 
     def as_dict(self) -> dict[str, float]:
         return {"N_Bo": self.nbo, "alphaCoh1": self.alpha_coh1, "uByUmf": self.u_ratio}
@@ -216,7 +218,11 @@ def start_time(case: Path) -> float:
     return float(value) if isinstance(value, int | float) else 0.0
 
 
-def check_template(template: Path, parameters_file: str = PARAMETERS_FILE) -> None:
+def check_template(
+    template: Path,
+    parameters_file: str = PARAMETERS_FILE,
+    entry_names: tuple[str, str, str] = DEFAULT_ENTRIES,
+) -> None:
     if not (template / "system/controlDict").is_file():
         raise StudyError(
             f"template {template} is not an OpenFOAM case (no system/controlDict)"
@@ -225,15 +231,37 @@ def check_template(template: Path, parameters_file: str = PARAMETERS_FILE) -> No
     if not params.is_file():
         raise StudyError(
             f"template {template} has no {parameters_file} (the include file with "
-            f"{ENTRY_NBO}, {ENTRY_ALPHA_COH1} and {ENTRY_U_RATIO})"
+            f"{', '.join(entry_names)})"
         )
     f = FoamFile(params)
-    missing = [k for k in Point(0, 0, 0).entries() if k not in f]
+    missing = [k for k in entry_names if k not in f]
     if missing:
         raise MissingEntryError(
             f"{params} has no entry {', '.join(repr(k) for k in missing)} "
             f"(its entries: {', '.join(str(k) for k in f)})"
         )
+
+
+def link_template_siblings(template: Path, study_dir: Path) -> list[Path]:
+    """Link the template's sibling directories its scripts use (``../common``
+    of the tutorials) into the study directory, so that the clones find them.
+    """
+    names: set[str] = set()
+    for script in (*template.glob("Allrun*"), *template.glob("Allclean*")):
+        if script.is_file():
+            names.update(_SIBLING.findall(script.read_text(errors="replace")))
+    linked = []
+    for name in sorted(names):
+        src = template.parent / name
+        dst = study_dir / name
+        if src.is_dir() and src.resolve() != template.resolve() and not dst.exists():
+            study_dir.mkdir(parents=True, exist_ok=True)
+            dst.symlink_to(src.resolve(), target_is_directory=True)
+            linked.append(dst)
+    return linked
+
+
+_SIBLING = re.compile(r"\.\./([A-Za-z0-9_][A-Za-z0-9_.-]*)")
 
 
 def clone_point(
@@ -242,12 +270,32 @@ def clone_point(
     point: Point,
     end: float | None,
     parameters_file: str = PARAMETERS_FILE,
+    entry_names: tuple[str, str, str] = DEFAULT_ENTRIES,
+    env: dict[str, str] | None = None,
 ) -> None:
-    """Clone the template (without its results) and set the point's entries."""
+    """Clone the template (without its results) and set the point's entries.
+
+    Like foamlib's ``FoamCase.clone``, but the template's ``Allclean`` (if
+    any) runs in ``env`` (the OpenFOAM environment it needs).
+    """
     if dst.exists():
         shutil.rmtree(dst)
-    FoamCase(template).clone(dst)
-    set_entries(dst / parameters_file, dict(point.entries()))
+    link_template_siblings(template, dst.parent)
+    allclean = template / "Allclean"
+    if allclean.is_file():
+        FoamCase(template).copy(dst)
+        argv = (
+            ["./Allclean"] if os.access(allclean, os.X_OK) else ["bash", "./Allclean"]
+        )
+        proc = subprocess.run(
+            argv, cwd=dst, env=env, capture_output=True, text=True, check=False
+        )
+        if proc.returncode != 0:
+            tail = "\n".join((proc.stdout + proc.stderr).splitlines()[-10:])
+            raise StudyError(f"{dst}/Allclean exited {proc.returncode}:\n{tail}")
+    else:
+        FoamCase(template).clone(dst)
+    set_entries(dst / parameters_file, point.entries(entry_names))
     set_control(dst, start_from="startTime", end=end)
 
 
