@@ -60,8 +60,18 @@ def up(x: float) -> float:
 # Classifier: at and around each threshold
 
 T = Thresholds()
-UNIFORM = {"alphaBed": 0.41, "alphaEmulsion": 0.41, "alphaSpread": 0.02}
-BUBBLY = {"alphaBed": 0.45, "alphaEmulsion": 0.55, "alphaSpread": 0.3}
+UNIFORM = {
+    "alphaBed": 0.41,
+    "alphaEmulsion": 0.41,
+    "alphaSpread": 0.01,
+    "meanSolidsSpeed": 1e-4,
+}
+BUBBLY = {
+    "alphaBed": 0.45,
+    "alphaEmulsion": 0.55,
+    "alphaSpread": 0.15,
+    "meanSolidsSpeed": 0.05,
+}
 
 
 @pytest.mark.parametrize(
@@ -79,7 +89,7 @@ BUBBLY = {"alphaBed": 0.45, "alphaEmulsion": 0.55, "alphaSpread": 0.3}
 def test_classifier_F_thresholds(
     F: float, bed: dict[str, float], expected: str
 ) -> None:
-    c = classify(Evidence(F_Rtau_lt_1=F, meanSolidsSpeed=0.05, **bed))
+    c = classify(Evidence(F_Rtau_lt_1=F, **bed))
     assert c.regime == expected, c.reasons
 
 
@@ -100,17 +110,24 @@ def test_classifier_tensile_dominance_threshold() -> None:
     # tension dominating in a moving bed is not a stationary bed
     moving = dict(base, meanSolidsSpeed=up(T.still_speed))
     assert classify(Evidence(tensileToCompressive=2.0, **moving)).regime == (
-        "bubblelessExpansion"
+        "bubblingClustering"
     )
     still = dict(base, meanSolidsSpeed=T.still_speed)
     assert classify(Evidence(tensileToCompressive=2.0, **still)).regime == "stationary"
+
+
+def test_classifier_bubbleless_bed_is_at_rest() -> None:
+    at = dict(UNIFORM, meanSolidsSpeed=T.still_speed)
+    above = dict(UNIFORM, meanSolidsSpeed=up(T.still_speed))
+    assert classify(Evidence(F_Rtau_lt_1=1.0, **at)).regime == "bubblelessExpansion"
+    assert classify(Evidence(F_Rtau_lt_1=1.0, **above)).regime == "bubblingClustering"
 
 
 def test_classifier_uniformity_threshold_and_channelling() -> None:
     tol = 2.0**-7  # exactly representable, so "at" is exact
     th = Thresholds(uniform_alpha_tol=tol)
     e = {"F_Rtau_lt_1": 1.0, "alphaBed": 0.5, "alphaEmulsion": 0.5 + tol}
-    assert classify(Evidence(meanSolidsSpeed=0.05, **e), th).regime == (
+    assert classify(Evidence(meanSolidsSpeed=0.0, **e), th).regime == (
         "bubblelessExpansion"
     )
     tighter = Thresholds(uniform_alpha_tol=down(tol))
@@ -195,7 +212,7 @@ def _synthetic_case(
         (0.3, "bubbling"),
         (0.79, "bubbling"),
         (0.81, "bubblingClustering"),
-        (0.98, "bubblingClustering"),
+        (0.97, "bubblingClustering"),
         (1.0, "bubblelessExpansion"),
     ],
 )
@@ -212,7 +229,7 @@ def test_classifier_on_synthetic_distributions(
     )
     r = analysis.analyse_case(case)
     assert r.F_Rtau_lt_1 == pytest.approx(fraction, abs=1e-9)
-    assert r.alphaSpread is not None and r.alphaSpread <= 0.04
+    assert r.alphaSpread is not None and r.alphaSpread <= T.max_alpha_spread
     assert r.regime == expected
     assert r.regime_source == "classifier"
     assert "regime.dat" in r.missing
@@ -229,8 +246,11 @@ def test_alpha_spread_separates_uniform_and_bubbling_beds() -> None:
     s_narrow = regimes.alpha_spread(upper, narrow)
     s_wide = regimes.alpha_spread(upper, wide)
     assert s_narrow is not None and s_wide is not None
-    assert s_narrow == pytest.approx(0.0, abs=0.021)
-    assert s_wide > 0.3
+    # 80 % in the 0.41 bin, 10 % in each neighbour: sqrt(0.2) 0.02
+    assert s_narrow == pytest.approx(np.sqrt(0.2) * 0.02)
+    # uniform over 0.10 to 0.60: about 0.5 / sqrt(12)
+    assert s_wide == pytest.approx(0.5 / np.sqrt(12), rel=0.01)
+    assert s_narrow <= T.max_alpha_spread < s_wide
 
 
 def test_fraction_from_series_instantaneous_and_cumulative() -> None:

@@ -7,16 +7,23 @@ with F the fraction of bed cells (over sampled times) with R_tau < 1:
   (mainly bubbling, small tensile pressure at bubble caps);
 - bubblingClustering: ``f_clustering`` <= F < ``f_yield`` ("F >= 0.8, but not
   about 1"), or F about 1 with a non-uniform bed that still moves;
-- bubblelessExpansion: F >= ``f_yield`` and a uniform bed: bed and emulsion
-  eps_s equal within ``uniform_alpha_tol`` and (when known) the central 80 %
-  of the bed cells' eps_s within ``max_alpha_spread``;
+- bubblelessExpansion: F >= ``f_yield`` ("about 1") and a uniform bed at
+  rest: bed and emulsion eps_s equal within ``uniform_alpha_tol``, (when
+  known) the standard deviation of the bed cells' eps_s at most
+  ``max_alpha_spread``, and (when known) mean solids speed <= ``still_speed``;
 - stationary: F >= ``f_yield`` and tensile pressure dominating
   (``tensileToCompressive >= tensile_dominance``) in a bed at rest (mean
   solids speed <= ``still_speed`` when known), or F >= ``f_yield`` with a
   non-uniform bed at rest (gas channelling through one big agglomerate).
 
 Every threshold is a field of :class:`Thresholds`; comparisons are inclusive
-at the threshold (F = 0.8 is bubblingClustering).
+at the threshold (F = 0.8 is bubblingClustering, as the study's "F >= 0.8").
+The defaults are those of the fluidizationRegime function object
+(FBubbleless 0.98, alphaSpreadMax 0.03, alphaDifferenceMax 0.01, speedMax
+0.01), which decides when the case has its regime.dat; it counts F = 0.8
+exactly as bubbling and decides "stationary" from the fraction of tensile
+cells, which bedStatistics.dat does not have: here the bed-averaged
+``tensileToCompressive`` ratio stands in for it.
 """
 
 from __future__ import annotations
@@ -43,10 +50,10 @@ class Thresholds:
 
     f_transition: float = 0.5
     f_clustering: float = 0.8
-    f_yield: float = 0.99
+    f_yield: float = 0.98
     uniform_alpha_tol: float = 0.01
-    max_alpha_spread: float = 0.05
-    still_speed: float = 1e-3
+    max_alpha_spread: float = 0.03
+    still_speed: float = 0.01
     tensile_dominance: float = 1.0
     bed_alpha_min: float = 0.05
 
@@ -142,12 +149,12 @@ def classify(
         return Classification("stationary", reasons)
     uniform, why = _uniform(e, t)
     reasons.append(why)
-    if uniform is None or uniform:
+    reasons.append(speed)
+    if (uniform is None or uniform) and at_rest is not False:
         if uniform is None:
             reasons.append("taken as bubble-less from F alone")
         return Classification("bubblelessExpansion", reasons)
-    reasons.append(speed)
-    if at_rest:
+    if at_rest and not uniform:
         reasons.append("non-uniform bed at rest: channelling")
         return Classification("stationary", reasons)
     return Classification("bubblingClustering", reasons)
@@ -222,28 +229,25 @@ def alpha_spread(
     upper: ArrayLike,
     counts: ArrayLike,
     bed_alpha_min: float = 0.05,
-    lower_quantile: float = 0.1,
-    upper_quantile: float = 0.9,
 ) -> float | None:
-    """Width of the central part of the bed cells' eps_s distribution.
+    """Standard deviation of the bed cells' eps_s, from an alphaCDF histogram.
 
-    Bed cells are those with eps_s above ``bed_alpha_min`` (the rest is the
-    freeboard); the spread is the eps_s range holding the central
-    ``upper_quantile - lower_quantile`` of them (q90 - q10 by default).  In
-    the study's bubble-less case about 80 % of the bed cells lie within
-    eps_s 0.40 to 0.42, a spread of about 0.02.
+    Bed cells are those of the bins whose lower edge is at least
+    ``bed_alpha_min`` (the rest is the freeboard); bin centres stand for the
+    cells (the bins start at 0 and are contiguous).  This is the measure the
+    fluidizationRegime function object writes as ``alphaSpread``.  In the
+    study's bubble-less case about 80 % of the bed cells lie within eps_s
+    0.40 to 0.42: a spread of about 0.01.
     """
     u = np.asarray(upper, dtype=np.float64)
     n = np.asarray(counts, dtype=np.float64)
     if u.size == 0:
         return None
     lower = np.concatenate(([0.0], u[:-1]))
-    keep = lower >= bed_alpha_min
-    if not keep.any() or n[keep].sum() <= 0:
+    keep = lower >= bed_alpha_min - 1e-12
+    w = n[keep]
+    if not keep.any() or w.sum() <= 0:
         return None
-    lo_edges, hi_edges, w = lower[keep], u[keep], n[keep]
-    cum = np.concatenate(([0.0], np.cumsum(w) / w.sum()))
-    edges = np.concatenate(([lo_edges[0]], hi_edges))
-    q_lo = float(np.interp(lower_quantile, cum, edges))
-    q_hi = float(np.interp(upper_quantile, cum, edges))
-    return q_hi - q_lo
+    centres = 0.5 * (lower[keep] + u[keep])
+    mean = float((w * centres).sum() / w.sum())
+    return float(np.sqrt((w * (centres - mean) ** 2).sum() / w.sum()))
