@@ -289,6 +289,7 @@ ALL_FUNCS = [
     "bedStatistics",
     "fluidizationRegime",
 ]
+REGIMES = {"bubbling", "bubblingClustering", "bubblelessExpansion", "stationary"}
 DAT_FILES = {
     "shearYieldRatio": ["F.dat", "RtauCDF.dat"],
     "solidsVelocityVariance": ["variance.dat"],
@@ -299,7 +300,8 @@ DAT_FILES = {
 
 
 def numeric(rows: list[list[str]]) -> np.ndarray:
-    return np.array([[float(v) for v in r if not v.isalpha()] for r in rows])
+    """The numeric columns (the regime name left out)."""
+    return np.array([[float(v) for v in r if v not in REGIMES] for r in rows])
 
 
 def assert_same_outputs(
@@ -310,8 +312,8 @@ def assert_same_outputs(
             ha, ra = read_dat(out(a, func, fname))
             hb, rb = read_dat(out(b, func, fname))
             assert ha == hb
-            assert [r[1] for r in ra if r[1].isalpha()] == [
-                r[1] for r in rb if r[1].isalpha()
+            assert [r[1] for r in ra if r[1] in REGIMES] == [
+                r[1] for r in rb if r[1] in REGIMES
             ]
             np.testing.assert_allclose(
                 numeric(ra),
@@ -355,6 +357,8 @@ def test_serial_equals_parallel(
             rng.uniform(0, 3, NCELLS),
             "[1 -1 -2 0 0 0 0]",
         )
+    # decomposePar writes the processor fields with the case's precision
+    set_control(case, "", writePrecision="17")
     par = clone(case, tmp_path / "random-parallel")
     (par / "system/decomposeParDict").write_text(
         "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
@@ -461,10 +465,27 @@ def test_restart_continuity(
     run2 = site_foam(["twoPhaseEulerFoam"], cwd=halves, log="log.run2")
     assert "restarting" in run2.stdout
 
-    a, b = state_numbers(full, "0.01"), state_numbers(halves, "0.01")
+    # Up to T/2 both runs are the same computation: identical state
+    a, b = state_numbers(full, "0.005"), state_numbers(halves, "0.005")
     assert set(a) == set(b) and len(a) >= 15
     for key in a:
-        np.testing.assert_allclose(b[key], a[key], rtol=1e-9, atol=1e-300, err_msg=key)
+        np.testing.assert_array_equal(b[key], a[key], err_msg=key)
+
+    # At T: the restarted accumulation continues the stored one.  The solver
+    # itself restarts to about 1e-6 (not bitwise), hence the tolerance; a
+    # lost state would differ by O(1) (first-half samples missing).
+    a, b = state_numbers(full, "0.01"), state_numbers(halves, "0.01")
+    assert set(a) == set(b)
+    for key in a:
+        if key.endswith("ounts"):
+            # histograms: cells near a bin edge may change bins
+            assert b[key].sum() == a[key].sum(), key
+            np.testing.assert_allclose(b[key], a[key], atol=1e-3 * a[key].sum())
+        else:
+            np.testing.assert_allclose(
+                b[key], a[key], rtol=1e-4, atol=1e-9, err_msg=key
+            )
+    assert b["solidsVelocityVariance.nSamples"][0] == 50
     for func in [
         "solidsVelocityVariance",
         "bedStatistics",
@@ -475,9 +496,14 @@ def test_restart_continuity(
         rb = last_row(out(halves, func, DAT_FILES[func][0], start="0.005"))
         assert ra.keys() == rb.keys()
         for key in ra:
-            assert rb[key] == pytest.approx(ra[key], rel=1e-9), (func, key)
+            assert rb[key] == pytest.approx(ra[key], rel=1e-4, abs=1e-12), (func, key)
     _, rows = read_dat(out(halves, "shearYieldRatio", "F.dat", start="0.005"))
     assert rows[-1][2] == "50"
+    # The second half alone gives a clearly different mean: the test can
+    # tell a continued accumulation from a fresh one
+    _, rows = read_dat(out(full, "granularTemperatureAverage", "Theta.dat"))
+    second = np.mean([float(r[1]) for r in rows[25:]])
+    assert abs(second - float(rows[-1][2])) > 1e-3 * abs(float(rows[-1][2]))
 
 
 @pytest.mark.slow
@@ -487,7 +513,8 @@ def test_postprocess_equals_in_run(
     """Objects sampling at write times in-run = postProcess -func on those times."""
     case = clone(meshed_bed, tmp_path / "inrun")
     funcs = "\n".join(
-        f'    {f} {{ #includeEtc "caseDicts/postProcessing/{f}" executeControl writeTime;'
+        f'    {f} {{ #includeEtc "caseDicts/postProcessing/{f}"'
+        " executeControl writeTime; writeControl writeTime;"
         + (
             " tauShear Theta.particles; tauYield nut.particles;"
             if f in ("shearYieldRatio", "fluidizationRegime")
@@ -497,7 +524,7 @@ def test_postprocess_equals_in_run(
         for f in ALL_FUNCS
     )
     set_control(
-        case, funcs, endTime="0.01", writeInterval="0.0025", writeFormat="binary"
+        case, funcs, endTime="0.01", writeInterval="0.002", writeFormat="binary"
     )
     site_foam(["twoPhaseEulerFoam"], cwd=case, log="log.run")
     post_case = tmp_path / "post"
@@ -527,7 +554,7 @@ def test_postprocess_equals_in_run(
         )
         src.rename(post_case / "postProcessing" / func)
     _, rows = read_dat(out(case, "granularTemperatureAverage", "Theta.dat"))
-    assert [r[0] for r in rows] == ["0.0025", "0.005", "0.0075", "0.01"]
+    assert [r[0] for r in rows] == ["0.002", "0.004", "0.006", "0.008", "0.01"]
     assert_same_outputs(case, post_case, rtol=1e-10)
 
 

@@ -76,7 +76,9 @@ Foam::functionObjects::cohesivePhaseFunctionObject::getField
 
     if (returnReduce(io.typeHeaderOk<VolFieldType>(true), andOp<bool>()))
     {
+        // The header sets the stream format (ascii or binary)
         autoPtr<ISstream> isPtr(fileHandler().NewIFstream(io.objectPath()));
+        io.readHeader(isPtr());
         const dictionary fieldDict(isPtr());
 
         return tmp<IntFieldType>::New
