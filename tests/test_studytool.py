@@ -951,3 +951,22 @@ def test_default_template_has_the_parameters(tmp_path: Path) -> None:
     study.set_entries(copy, study.Point(3840, 0.3, 2).entries())
     back = FoamFile(copy)
     assert (back["N_Bo"], back["alphaCoh1"], back["UbyUmf"]) == (3840, 0.3, 2)
+
+
+def test_end_time_that_is_no_write_time_is_done_from_the_log(tmp_path: Path) -> None:
+    """OpenFOAM does not write the end time when it is no write time."""
+    case = tmp_path / "c"
+    shutil.copytree(TEMPLATE, case)
+    (case / "0.25").mkdir()
+    log = case / "log.fakeCohesiveFoam"
+    settings = runner.StudySettings(TEMPLATE, tmp_path, [study.Point(1, 1, 1)])
+    r = runner.StudyRunner(settings, runner.RunOptions(env=fake_env()))
+    log.write_text("Time = 0.3\n\nExecutionTime = 1 s  ClockTime = 1 s\n\nEnd\n")
+    status, message = r.evaluate(case, 0, ["log.Allrun"])
+    assert status == "failed" and "before endTime 1" in message
+    log.write_text("Time = 1\n\nExecutionTime = 1 s  ClockTime = 1 s\n\nEnd\n")
+    assert r.evaluate(case, 0, ["log.Allrun"])[0] == "done"
+    assert study.is_done(case, 1.0)  # the marker
+    log.write_text("Time = 1\n\nExecutionTime = 1 s  ClockTime = 1 s\n\n")
+    (case / study.DONE_MARKER).unlink()
+    assert r.evaluate(case, 0, ["log.Allrun"])[0] == "failed"  # no End line

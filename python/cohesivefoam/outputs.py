@@ -233,6 +233,14 @@ def log_simulated_time(log: Path) -> float | None:
     return None
 
 
+def log_ended(log: Path) -> bool:
+    """Whether a solver log ends with OpenFOAM's final ``End`` line."""
+    if not log.is_file():
+        return False
+    lines = [ln.strip() for ln in _tail(log, 4096).splitlines() if ln.strip()]
+    return bool(lines) and lines[-1] == "End"
+
+
 def log_execution_time(log: Path) -> float | None:
     """The last ``ExecutionTime`` of a solver log, in seconds."""
     if not log.is_file():

@@ -456,11 +456,20 @@ class StudyRunner:
         end = self.required_end(case)
         latest = outputs.latest_time(case)
         log_paths = [case / log for log in logs]
+        solver: list[Path] = []
         try:
-            app = study.application(case)
-            log_paths += outputs.solver_logs(case, app)
+            solver = outputs.solver_logs(case, study.application(case))
         except StudyError:
             pass
+        log_paths += solver
+        if rc == 0 and solver and not study.reached(latest, end):
+            # the end time is not always a write time: trust the solver's
+            # log when it reached the end time and ended normally
+            last = solver[-1]
+            if outputs.log_ended(last) and study.reached(
+                outputs.log_simulated_time(last), end
+            ):
+                latest = outputs.log_simulated_time(last)
         fatal = outputs.log_fatal_error(reversed(log_paths))
         where = f"log: {fatal[0] if fatal else case / logs[-1]}" if logs else ""
         shown = "n/a" if latest is None else f"{latest:g}"
