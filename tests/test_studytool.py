@@ -964,9 +964,11 @@ def test_end_time_that_is_no_write_time_is_done_from_the_log(tmp_path: Path) -> 
     log.write_text("Time = 0.3\n\nExecutionTime = 1 s  ClockTime = 1 s\n\nEnd\n")
     status, message = r.evaluate(case, 0, ["log.Allrun"])
     assert status == "failed" and "before endTime 1" in message
-    log.write_text("Time = 1\n\nExecutionTime = 1 s  ClockTime = 1 s\n\nEnd\n")
-    assert r.evaluate(case, 0, ["log.Allrun"])[0] == "done"
+    log.write_text("Time = 0.9\n\nTime = 0.92\n\nExecutionTime = 1 s\n\nEnd\n")
+    assert r.evaluate(case, 0, ["log.Allrun"])[0] == "failed"  # a step short
+    log.write_text("Time = 0.9\n\nTime = 0.97\n\nExecutionTime = 1 s\n\nEnd\n")
+    assert r.evaluate(case, 0, ["log.Allrun"])[0] == "done"  # within the step
     assert study.is_done(case, 1.0)  # the marker
-    log.write_text("Time = 1\n\nExecutionTime = 1 s  ClockTime = 1 s\n\n")
+    log.write_text("Time = 0.9\n\nTime = 1\n\nExecutionTime = 1 s\n\n")
     (case / study.DONE_MARKER).unlink()
     assert r.evaluate(case, 0, ["log.Allrun"])[0] == "failed"  # no End line

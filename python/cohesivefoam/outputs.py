@@ -233,6 +233,16 @@ def log_simulated_time(log: Path) -> float | None:
     return None
 
 
+def log_last_step(log: Path) -> tuple[float, float] | None:
+    """The last ``Time = t`` of a log and the step that led to it."""
+    if not log.is_file():
+        return None
+    times = [float(t) for t in _TIME_LINE.findall(_tail(log)) if _is_number(t)]
+    if not times:
+        return None
+    return times[-1], (times[-1] - times[-2]) if len(times) > 1 else 0.0
+
+
 def log_ended(log: Path) -> bool:
     """Whether a solver log ends with OpenFOAM's final ``End`` line."""
     if not log.is_file():

@@ -465,11 +465,10 @@ class StudyRunner:
         if rc == 0 and solver and not study.reached(latest, end):
             # the end time is not always a write time: trust the solver's
             # log when it reached the end time and ended normally
-            last = solver[-1]
-            if outputs.log_ended(last) and study.reached(
-                outputs.log_simulated_time(last), end
-            ):
-                latest = outputs.log_simulated_time(last)
+            # (OpenFOAM stops within half a time step of the end time)
+            last = outputs.log_last_step(solver[-1])
+            if outputs.log_ended(solver[-1]) and last and last[0] + last[1] >= end:
+                latest = end
         fatal = outputs.log_fatal_error(reversed(log_paths))
         where = f"log: {fatal[0] if fatal else case / logs[-1]}" if logs else ""
         shown = "n/a" if latest is None else f"{latest:g}"
