@@ -1,0 +1,162 @@
+/*---------------------------------------------------------------------------*\
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+-------------------------------------------------------------------------------
+Application
+    Test-cohesionModels
+
+Description
+    Evaluates a cohesion model cell by cell on the case's mesh.  Reads
+    system/cohesionTestDict:
+
+        alphaMax   0.63;            // of the kinetic theory
+        rho        1500;            // particle density [kg/m^3]
+        d          148e-6;          // particle diameter [m]
+        g          9.81;            // |g| [m/s^2]
+        model      { cohesionModel Gu; GuCoeffs { ... } }
+        alpha      (...);           // one value per cell
+        Theta      (...);
+        gammaDot   (...);
+
+    and prints, one line per cell starting with 'row', 17 significant digits:
+        alpha Theta gammaDot sigmaC tauY WbyX muCoh pTensile pForceChain
+        pCoh pPrime dissipationCoeff
+    so that tests/test_cohesionModels.py can check every closure against
+    hand-computed values and the derivative against finite differences.
+    A bad model dictionary ends in the model's own FatalIOError.
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "cohesionModel.H"
+
+#include <iomanip>
+#include <iostream>
+
+using namespace Foam;
+
+// A field on the mesh from a list of cell values (zero-gradient boundaries)
+static volScalarField cellField
+(
+    const fvMesh& mesh,
+    const word& name,
+    const dimensionSet& dims,
+    const scalarField& values
+)
+{
+    volScalarField f
+    (
+        IOobject(name, mesh.time().timeName(), mesh),
+        mesh,
+        dimensionedScalar(dims, Zero),
+        "zeroGradient"
+    );
+    f.primitiveFieldRef() = values;
+    f.correctBoundaryConditions();
+    return f;
+}
+
+
+int main(int argc, char *argv[])
+{
+    argList::noParallel();
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    IOdictionary testDict
+    (
+        IOobject
+        (
+            "cohesionTestDict",
+            runTime.system(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    );
+
+    const label n = mesh.nCells();
+    auto readCells = [&](const word& key)
+    {
+        scalarField values(testDict.get<scalarField>(key));
+        if (values.size() != n)
+        {
+            FatalIOErrorInFunction(testDict)
+                << key << " has " << values.size() << " values for " << n
+                << " cells" << exit(FatalIOError);
+        }
+        return values;
+    };
+
+    const volScalarField alpha
+    (
+        cellField(mesh, "alpha", dimless, readCells("alpha"))
+    );
+    const volScalarField Theta
+    (
+        cellField(mesh, "Theta", sqr(dimVelocity), readCells("Theta"))
+    );
+    const volScalarField gammaDot
+    (
+        cellField(mesh, "gammaDot", inv(dimTime), readCells("gammaDot"))
+    );
+    const volScalarField rho
+    (
+        cellField
+        (
+            mesh, "rho", dimDensity, scalarField(n, testDict.get<scalar>("rho"))
+        )
+    );
+    const volScalarField d
+    (
+        cellField
+        (
+            mesh, "d", dimLength, scalarField(n, testDict.get<scalar>("d"))
+        )
+    );
+    const dimensionedScalar magG
+    (
+        "magG", dimAcceleration, testDict.get<scalar>("g")
+    );
+    const dimensionedScalar alphaMax
+    (
+        "alphaMax", dimless, testDict.get<scalar>("alphaMax")
+    );
+
+    autoPtr<kineticTheoryModels::cohesionModel> model
+    (
+        kineticTheoryModels::cohesionModel::New
+        (
+            testDict.subDict("model"),
+            alphaMax
+        )
+    );
+
+    const volScalarField sigmaC(model->sigmaC(rho, d, magG));
+    const volScalarField tauY(model->tauYield(alpha, sigmaC));
+    const volScalarField WbyX(model->WbyX(Theta, rho, tauY));
+    const volScalarField muCoh(model->viscosity(tauY, WbyX, gammaDot));
+    const volScalarField pT(model->pTensile(alpha, sigmaC));
+    const volScalarField pFC(model->pForceChain(alpha, sigmaC));
+    const volScalarField pCoh(model->pressure(alpha, sigmaC));
+    const volScalarField pPrime(model->pressurePrime(alpha, sigmaC));
+    const volScalarField K(model->dissipationCoeff(tauY, WbyX, d));
+
+    std::cout << std::setprecision(17);
+    forAll(alpha, celli)
+    {
+        std::cout << "row ";
+        for
+        (
+            const volScalarField* f
+          : {&alpha, &Theta, &gammaDot, &sigmaC, &tauY, &WbyX, &muCoh, &pT,
+             &pFC, &pCoh, &pPrime, &K}
+        )
+        {
+            std::cout << (*f)[celli] << ' ';
+        }
+        std::cout << '\n';
+    }
+
+    return 0;
+}
