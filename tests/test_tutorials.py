@@ -284,16 +284,22 @@ def test_liBedPseudo2D(foam: Runner, tutorials: Path) -> None:
 
 
 def test_umf_fit() -> None:
-    """The analysis alone: a packed-bed line and a plateau meet at u_mf."""
+    """The analysis alone: a packed-bed line and a plateau meet at u_mf; the
+    points of the bend between them are on neither."""
     slope, plateau = 2.4e4, 510.0
+    us = (0.005, 0.01, 0.015, 0.02, 0.03, 0.04, 0.05)
     points = [
-        umf.SweepPoint(u=u, dp=min(slope * u, plateau), dp_std=0, t_end=1)
-        for u in (0.005, 0.01, 0.015, 0.03, 0.04, 0.05)
+        umf.SweepPoint(u=u, dp=min(slope * u, plateau), dp_std=0, t_end=1) for u in us
     ]
+    # a bend: the point nearest u_mf below both lines
+    points[3] = umf.SweepPoint(u=0.02, dp=430.0, dp_std=0, t_end=1)
     fit = umf.fit_umf(points)
-    assert fit.n_packed == 3
+    assert fit.packed == (0.005, 0.01)
+    assert fit.fluidised == (0.03, 0.04, 0.05)
     assert fit.umf == pytest.approx(plateau / slope)
     assert umf.deviation_percent(2.0, 1.0) == pytest.approx(100.0)
+    with pytest.raises(ValueError):
+        umf.fit_umf(points[:1])
 
 
 @pytest.mark.slow

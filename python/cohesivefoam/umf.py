@@ -5,11 +5,15 @@ area-averaged pressure at the distributor and at the top (surfaceFieldValue
 function objects ``pInlet`` and ``pOutlet``).  The bed pressure drop, their
 difference averaged over the end of the run, rises linearly with the gas
 velocity while the bed is packed and stays at the bed weight per unit area
-once it is fluidised.  u_mf is where the two lines meet: the packed-bed line
-through the origin fitted to the slower runs, the plateau the mean of the
-faster ones, the split between the two chosen by least squares.
+once it is fluidised.  u_mf is where the two lines
+meet: the plateau is the mean of the points within ``plateau_tol`` of the
+highest pressure drop, the packed-bed line the least-squares line through the
+origin of the points below ``packed_fraction`` of the plateau.  The points in
+between (a two-fluid bed loosens before it fluidises, so the rise bends) are
+on neither line.
 
     python -m cohesivefoam.umf [--window 0.5] [--reference 1.73e-2]
+        [--plateau-tol 0.05] [--packed-fraction 0.5]
         [--bed-weight PA] [--table umf.dat] U1=CASE1 U2=CASE2 ...
 """
 
@@ -42,7 +46,8 @@ class UmfFit:
 
     slope: float  #: [Pa s/m]
     plateau: float  #: [Pa]
-    n_packed: int  #: how many of the slowest points are on the line
+    packed: tuple[float, ...]  #: velocities of the points on the line
+    fluidised: tuple[float, ...]  #: velocities of the points on the plateau
 
     @property
     def umf(self) -> float:
@@ -90,26 +95,41 @@ def pressure_drop(case: Path, u: float, window: float) -> SweepPoint:
     )
 
 
-def fit_umf(points: Sequence[SweepPoint]) -> UmfFit:
-    """The packed-bed line and the plateau that fit the sweep best."""
+def fit_umf(
+    points: Sequence[SweepPoint],
+    plateau_tol: float = 0.05,
+    packed_fraction: float = 0.5,
+) -> UmfFit:
+    """The packed-bed line and the plateau of a sweep, and where they meet.
+
+    plateau_tol: the plateau is the mean of the points within this fraction
+    of the highest pressure drop (project choice 5 %).
+    packed_fraction: the packed-bed line is fitted to the points below this
+    fraction of the plateau (project choice 1/2), or to the slowest point if
+    none is.
+    """
     pts = sorted(points, key=lambda p: p.u)
     if len(pts) < 2:
         raise ValueError("need at least two velocities")
     u = np.array([p.u for p in pts])
     dp = np.array([p.dp for p in pts])
-    best: tuple[float, UmfFit] | None = None
-    for k in range(1, len(pts)):
-        slope = float(u[:k] @ dp[:k] / (u[:k] @ u[:k]))
-        plateau = float(dp[k:].mean())
-        sse = float(((dp[:k] - slope * u[:k]) ** 2).sum())
-        sse += float(((dp[k:] - plateau) ** 2).sum())
-        if slope <= 0:
-            continue
-        if best is None or sse < best[0]:
-            best = (sse, UmfFit(slope=slope, plateau=plateau, n_packed=k))
-    if best is None:
+    on_plateau = dp >= (1 - plateau_tol) * dp.max()
+    plateau = float(dp[on_plateau].mean())
+    on_line = (dp <= packed_fraction * plateau) & ~on_plateau
+    if not on_line.any():
+        on_line = np.zeros_like(on_plateau)
+        on_line[0] = True
+    if on_line[0] and on_plateau[0]:
         raise ValueError("the pressure drop does not rise with the velocity")
-    return best[1]
+    slope = float(u[on_line] @ dp[on_line] / (u[on_line] @ u[on_line]))
+    if slope <= 0:
+        raise ValueError("the pressure drop does not rise with the velocity")
+    return UmfFit(
+        slope=slope,
+        plateau=plateau,
+        packed=tuple(float(x) for x in u[on_line]),
+        fluidised=tuple(float(x) for x in u[on_plateau]),
+    )
 
 
 def deviation_percent(value: float, reference: float) -> float:
@@ -129,12 +149,14 @@ def write_table(
         f" deviation {deviation_percent(fit.umf, reference):+.1f} %)",
         f"# packed-bed slope {fit.slope:.6g} Pa s/m, plateau {fit.plateau:.6g} Pa"
         + (f", bed weight {bed_weight:.6g} Pa" if bed_weight is not None else ""),
-        "# u dp dp_std u_by_umf_study t_end packed",
+        "# branch: 1 packed-bed line, 2 plateau, 0 neither (transition)",
+        "# u dp dp_std u_by_umf_study t_end branch",
     ]
-    for i, p in enumerate(sorted(points, key=lambda p: p.u)):
+    for p in sorted(points, key=lambda p: p.u):
+        branch = 1 if p.u in fit.packed else 2 if p.u in fit.fluidised else 0
         lines.append(
             f"{p.u:.6g} {p.dp:.6g} {p.dp_std:.6g} {p.u / reference:.4g}"
-            f" {p.t_end:.6g} {int(i < fit.n_packed)}"
+            f" {p.t_end:.6g} {branch}"
         )
     path.write_text("\n".join(lines) + "\n")
 
@@ -156,17 +178,26 @@ def main(argv: Sequence[str] | None = None) -> int:
         help="averaged fraction at the end of each run (default 0.5)",
     )
     parser.add_argument("--reference", type=float, default=STUDY_UMF)
+    parser.add_argument("--plateau-tol", type=float, default=0.05)
+    parser.add_argument("--packed-fraction", type=float, default=0.5)
     parser.add_argument("--bed-weight", type=float, default=None)
     parser.add_argument("--table", type=Path, default=Path("umf.dat"))
     args = parser.parse_args(argv)
 
     points = [pressure_drop(case, u, args.window) for u, case in args.runs]
-    fit = fit_umf(points)
+    fit = fit_umf(points, args.plateau_tol, args.packed_fraction)
     write_table(args.table, points, fit, args.reference, args.bed_weight)
 
-    print(f"{'u [m/s]':>10} {'dp [Pa]':>10} {'std [Pa]':>10}")
+    print(f"{'u [m/s]':>10} {'dp [Pa]':>10} {'std [Pa]':>10}  branch")
     for p in sorted(points, key=lambda p: p.u):
-        print(f"{p.u:10.4g} {p.dp:10.4g} {p.dp_std:10.3g}")
+        branch = (
+            "packed"
+            if p.u in fit.packed
+            else "plateau"
+            if p.u in fit.fluidised
+            else "transition"
+        )
+        print(f"{p.u:10.4g} {p.dp:10.4g} {p.dp_std:10.3g}  {branch}")
     print(f"packed-bed slope {fit.slope:.4g} Pa s/m, plateau {fit.plateau:.4g} Pa")
     if args.bed_weight is not None:
         print(f"bed weight per area {args.bed_weight:.4g} Pa")
