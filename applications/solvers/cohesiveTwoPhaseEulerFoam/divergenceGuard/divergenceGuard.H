@@ -1,0 +1,107 @@
+/*---------------------------------------------------------------------------*\
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+-------------------------------------------------------------------------------
+Class
+    Foam::divergenceGuard
+
+Description
+    Stops a diverging two-fluid run cleanly.  After each time step check()
+    looks for
+      - a phase fraction outside [-alphaTolerance, alphaMax + alphaTolerance]
+        (alphaMax of each phase; 1 for the gas),
+      - a NaN or Inf in the phase fractions, velocities, p, p_rgh and the
+        granular temperatures,
+      - the pressure solver (p_rgh) not converging on maxNonConverged
+        consecutive time steps,
+    and, when it finds one, writes the last good time step (the previous
+    one: the fields' stored old-time values, under the previous time name),
+    reports the field, cell, position and time, and exits non-zero.
+    Nothing written before is touched.
+
+    controlDict (all optional):
+    \verbatim
+        divergenceGuard
+        {
+            active          yes;
+            alphaTolerance  1e-3;   // > 0
+            maxNonConverged 20;     // consecutive time steps, > 0
+        }
+    \endverbatim
+
+SourceFiles
+    divergenceGuard.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef divergenceGuard_H
+#define divergenceGuard_H
+
+#include "fvMesh.H"
+#include "volFields.H"
+#include "surfaceFields.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class twoPhaseSystem;
+
+/*---------------------------------------------------------------------------*\
+                       Class divergenceGuard Declaration
+\*---------------------------------------------------------------------------*/
+
+class divergenceGuard
+{
+    // Private Data
+
+        const fvMesh& mesh_;
+        const twoPhaseSystem& fluid_;
+
+        bool active_;
+        scalar alphaTolerance_;
+        label maxNonConverged_;
+
+        //- Consecutive time steps with a non-converged linear solve
+        label nNonConverged_;
+
+
+    // Private Member Functions
+
+        //- Read the controls from controlDict
+        void read();
+
+        //- First cell of a field with a non-finite value, -1 if none
+        template<class Type>
+        static label firstNonFinite(const Field<Type>& f);
+
+        //- Report the failure, write the last good time step and exit
+        void fail(const word& field, const label celli, const string& what);
+
+        //- Write the old-time values of the primary fields under the
+        //  previous time name
+        void writeLastGood();
+
+        template<class FieldType>
+        void writeOldTimeFields(const wordList& names) const;
+
+
+public:
+
+    // Constructors
+
+        divergenceGuard(const fvMesh& mesh, const twoPhaseSystem& fluid);
+
+
+    // Member Functions
+
+        //- Check the state after a time step; stops the run if it is broken
+        void check();
+};
+
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

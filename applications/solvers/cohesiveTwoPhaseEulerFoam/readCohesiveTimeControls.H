@@ -1,0 +1,18 @@
+#include "readTimeControls.H"
+
+// Phase-fraction Courant number limit: off unless given, so that a stock
+// case runs exactly as with twoPhaseEulerFoam
+maxAlphaCo = runTime.controlDict().lookupOrDefault<scalar>("maxAlphaCo", GREAT);
+
+// Tension Courant number limit (only acts where pPrime < 0)
+maxTensionCo =
+    runTime.controlDict().lookupOrDefault<scalar>("maxTensionCo", 0.5);
+
+if (maxAlphaCo <= 0 || maxTensionCo <= 0 || maxCo <= 0)
+{
+    FatalIOErrorInFunction(runTime.controlDict())
+        << "maxCo = " << maxCo << ", maxAlphaCo = " << maxAlphaCo
+        << " and maxTensionCo = " << maxTensionCo << " in "
+        << runTime.controlDict().name() << " must all be > 0"
+        << exit(FatalIOError);
+}
