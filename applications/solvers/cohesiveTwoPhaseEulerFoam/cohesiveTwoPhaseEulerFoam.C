@@ -101,7 +101,7 @@ int main(int argc, char *argv[])
 
     #include "pUf/createDDtU.H"
     #include "pU/createDDtU.H"
-    #include "createPhasePressure.H"
+    #include "createRestartState.H"
 
     divergenceGuard guard(mesh, fluid);
 
@@ -122,6 +122,7 @@ int main(int argc, char *argv[])
         while (pimple.loop())
         {
             fluid.solve();
+            guard.checkPhaseFractions();
             fluid.correct();
 
             #include "contErrs.H"

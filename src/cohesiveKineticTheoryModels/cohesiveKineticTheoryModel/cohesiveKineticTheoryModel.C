@@ -452,6 +452,19 @@ Foam::RASModels::cohesiveKineticTheoryModel::cohesiveKineticTheoryModel
     read();
     updateSigmaC();
 
+    // The fields correct() leaves for the next time step's momentum
+    // equations (lambda) and wall conditions (gs0) are not written; rebuild
+    // them from the state read, as correct() made them, so that a restart
+    // continues exactly
+    {
+        const volScalarField alphaPos(max(alpha_, scalar(0)));
+        gs0_ = radialModel_->g0(alphaPos, alphaMinFriction_, alphaMax_);
+        const volScalarField ThetaSqrt("sqrtTheta", sqrt(Theta_));
+        lambda_ =
+            (4.0/3.0)*sqr(alphaPos)*phase_.d()*gs0_*(1.0 + e_)*ThetaSqrt
+           /sqrt(constant::mathematical::pi);
+    }
+
     if (type == typeName)
     {
         printCoeffs(word("kineticTheory"));

@@ -50,42 +50,50 @@ Foam::label Foam::divergenceGuard::firstNonFinite(const Field<Type>& f)
 
 
 template<class FieldType>
-void Foam::divergenceGuard::writeOldTimeFields(const wordList& names) const
+void Foam::divergenceGuard::snapshotOldTime
+(
+    const wordList& names,
+    PtrList<regIOobject>& snapshots
+) const
 {
     for (const word& name : names)
     {
         const FieldType* fPtr = mesh_.findObject<FieldType>(name);
         if (fPtr && fPtr->nOldTimes())
         {
-            FieldType lastGood
+            snapshots.append
             (
-                IOobject
+                new FieldType
                 (
-                    name,
-                    mesh_.time().timeName(),
-                    mesh_,
-                    IOobject::NO_READ,
-                    IOobject::NO_WRITE,
-                    false
-                ),
-                fPtr->oldTime()
+                    IOobject
+                    (
+                        name,
+                        mesh_.time().timeName(),
+                        mesh_,
+                        IOobject::NO_READ,
+                        IOobject::NO_WRITE,
+                        false
+                    ),
+                    fPtr->oldTime()
+                )
             );
-            lastGood.write();
         }
     }
 }
 
 
-void Foam::divergenceGuard::writeLastGood()
+bool Foam::divergenceGuard::writeLastGood()
 {
     Time& runTime = const_cast<Time&>(mesh_.time());
-    const scalar tPrev = runTime.value() - runTime.deltaTValue();
     const label indexPrev = runTime.timeIndex() - 1;
 
-    runTime.setTime(tPrev, indexPrev);
-
-    Info<< "divergenceGuard: writing the last good time step "
-        << runTime.timeName() << endl;
+    if (indexPrev <= runTime.startTimeIndex())
+    {
+        // The last good state is the start time, which is on disk already:
+        // leave the user's files alone
+        runTime.setTime(runTime.startTime(), runTime.startTimeIndex());
+        return false;
+    }
 
     wordList scalars{"p", "p_rgh"};
     wordList vectors;
@@ -100,9 +108,25 @@ void Foam::divergenceGuard::writeLastGood()
         faceScalars.append(IOobject::groupName("phi", phaseName));
     }
 
-    writeOldTimeFields<volScalarField>(scalars);
-    writeOldTimeFields<volVectorField>(vectors);
-    writeOldTimeFields<surfaceScalarField>(faceScalars);
+    // Copy the old-time levels before the time changes: setting the time
+    // back would make the fields shift their levels
+    PtrList<regIOobject> snapshots;
+    snapshotOldTime<volScalarField>(scalars, snapshots);
+    snapshotOldTime<volVectorField>(vectors, snapshots);
+    snapshotOldTime<surfaceScalarField>(faceScalars, snapshots);
+
+    runTime.setTime(runTime.value() - runTime.deltaTValue(), indexPrev);
+
+    Info<< "divergenceGuard: writing the last good time step "
+        << runTime.timeName() << endl;
+
+    for (regIOobject& f : snapshots)
+    {
+        f.instance() = runTime.timeName();
+        f.write();
+    }
+
+    return true;
 }
 
 
@@ -110,26 +134,27 @@ void Foam::divergenceGuard::fail
 (
     const word& field,
     const label celli,
-    const string& what
+    const std::string& what
 )
 {
     // Every rank reports its own first bad cell
     const scalar t = mesh_.time().value();
     if (celli >= 0)
     {
-        Pout<< "divergenceGuard: field " << field << ' ' << what
+        Pout<< "divergenceGuard: field " << field << ' ' << what.c_str()
             << " in cell " << celli << " at " << mesh_.C()[celli]
             << " at time " << t << " (time step "
             << mesh_.time().timeIndex() << ')' << endl;
     }
 
-    writeLastGood();
+    const bool written = writeLastGood();
 
     FatalErrorInFunction
-        << "Divergence: " << field << ' ' << what << " at time " << t
+        << "Divergence: " << field << ' ' << what.c_str() << " at time " << t
         << "; the last good time step " << mesh_.time().timeName()
-        << " is written.  Reduce the time step (maxCo, maxTensionCo,"
-        << " maxDeltaT) or check the case."
+        << (written ? " is written" : " is the start time (on disk)")
+        << ".  Reduce the time step (maxCo, maxTensionCo, maxDeltaT) or"
+        << " check the case."
         << exit(FatalError);
 }
 
@@ -154,6 +179,62 @@ Foam::divergenceGuard::divergenceGuard
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::divergenceGuard::checkPhaseFractions()
+{
+    if (!active_)
+    {
+        return;
+    }
+
+    for (const phaseModel* phasePtr : {&fluid_.phase1(), &fluid_.phase2()})
+    {
+        const label celli = firstNonFinite(phasePtr->primitiveField());
+        if (returnReduce(celli >= 0, orOp<bool>()))
+        {
+            fail
+            (
+                IOobject::groupName("alpha", phasePtr->name()),
+                celli,
+                "is not finite (NaN or Inf)"
+            );
+        }
+    }
+
+    // Within their bounds
+    for (const phaseModel* phasePtr : {&fluid_.phase1(), &fluid_.phase2()})
+    {
+        const scalarField& alpha = phasePtr->primitiveField();
+        const scalar upper = phasePtr->alphaMax() + alphaTolerance_;
+        const scalar lower = -alphaTolerance_;
+
+        label bad = -1;
+        scalar value = 0;
+        forAll(alpha, celli)
+        {
+            if (alpha[celli] < lower || alpha[celli] > upper)
+            {
+                bad = celli;
+                value = alpha[celli];
+                break;
+            }
+        }
+        if (returnReduce(bad >= 0, orOp<bool>()))
+        {
+            OStringStream what;
+            what<< "= " << value << " is outside [" << lower << ", "
+                << upper << "] (alphaMax + alphaTolerance)";
+            fail
+            (
+                IOobject::groupName("alpha", phasePtr->name()),
+                bad,
+                what.str()
+            );
+        }
+    }
+
+}
+
 
 void Foam::divergenceGuard::check()
 {
@@ -196,32 +277,7 @@ void Foam::divergenceGuard::check()
         }
     }
 
-    // Phase fractions within their bounds
-    for (const phaseModel* phasePtr : {&fluid_.phase1(), &fluid_.phase2()})
-    {
-        const scalarField& alpha = phasePtr->primitiveField();
-        const scalar upper = phasePtr->alphaMax() + alphaTolerance_;
-        const scalar lower = -alphaTolerance_;
-
-        label bad = -1;
-        scalar value = 0;
-        forAll(alpha, celli)
-        {
-            if (alpha[celli] < lower || alpha[celli] > upper)
-            {
-                bad = celli;
-                value = alpha[celli];
-                break;
-            }
-        }
-        if (returnReduce(bad >= 0, orOp<bool>()))
-        {
-            OStringStream what;
-            what<< "= " << value << " is outside [" << lower << ", "
-                << upper << "] (alphaMax + alphaTolerance)";
-            fail(phasePtr->name(), bad, what.str());
-        }
-    }
+    checkPhaseFractions();
 
     // The pressure solver converging (p_rgh: the equation that fails
     // first when a two-fluid run diverges)

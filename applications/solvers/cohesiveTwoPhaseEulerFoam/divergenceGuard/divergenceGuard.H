@@ -39,6 +39,7 @@ SourceFiles
 #include "fvMesh.H"
 #include "volFields.H"
 #include "surfaceFields.H"
+#include "PtrList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -76,14 +77,24 @@ class divergenceGuard
         static label firstNonFinite(const Field<Type>& f);
 
         //- Report the failure, write the last good time step and exit
-        void fail(const word& field, const label celli, const string& what);
+        void fail
+        (
+            const word& field,
+            const label celli,
+            const std::string& what
+        );
 
         //- Write the old-time values of the primary fields under the
-        //  previous time name
-        void writeLastGood();
+        //  previous time name; false when that is the start time
+        bool writeLastGood();
 
+        //- Copies of the old-time levels of the named fields
         template<class FieldType>
-        void writeOldTimeFields(const wordList& names) const;
+        void snapshotOldTime
+        (
+            const wordList& names,
+            PtrList<regIOobject>& snapshots
+        ) const;
 
 
 public:
@@ -94,6 +105,10 @@ public:
 
 
     // Member Functions
+
+        //- Check the phase fractions (after each alpha solve, before the
+        //  drag and momentum of a broken alpha raise a floating-point trap)
+        void checkPhaseFractions();
 
         //- Check the state after a time step; stops the run if it is broken
         void check();

@@ -1,0 +1,108 @@
+// The implicit phase-pressure diffusivity pPrimeByA of the alpha equation is
+// carried from one time step to the next (it is built in pEqn and used by
+// the next fluid.solve()); it is written with the fields and read back so
+// that a restart continues exactly.
+surfaceScalarField pPrimeByA
+(
+    IOobject
+    (
+        "pPrimeByA",
+        runTime.timeName(),
+        mesh,
+        IOobject::READ_IF_PRESENT,
+        IOobject::NO_WRITE
+    ),
+    mesh,
+    dimensionedScalar(dimViscosity, Zero)
+);
+
+if (implicitPhasePressure)
+{
+    pPrimeByA.writeOpt() = IOobject::AUTO_WRITE;
+
+    if (pPrimeByA.headerOk())
+    {
+        Info<< "Reading pPrimeByA for the implicit phase pressure" << nl
+            << endl;
+        fluid.pPrimeByA() = tmp<surfaceScalarField>(new surfaceScalarField(pPrimeByA));
+    }
+}
+
+// State carried from one time step to the next that the stock solver does
+// not write: the energy he (T is derived from it by an iterative inversion,
+// so he(T) of a written T differs at the inversion's tolerance), the
+// densities (updated incrementally by pEqn, so not equal to psi*p) and dpdt
+// (the previous step's, used by the energy equations) and the mixture flux
+// phi.  They are written
+// with the fields and read back when present, so that 0 -> T equals
+// 0 -> T/2 -> T.
+{
+    bool restarted = pPrimeByA.headerOk();
+
+    auto carry = [&](volScalarField& f)
+    {
+        typedef volScalarField fieldType;
+        f.writeOpt() = IOobject::AUTO_WRITE;
+
+        IOobject io
+        (
+            f.name(),
+            runTime.timeName(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        );
+        if (io.typeHeaderOk<fieldType>(true))
+        {
+            Info<< "Reading " << f.name() << " for an exact restart" << endl;
+            f = fieldType(io, mesh);
+            restarted = true;
+        }
+    };
+
+    carry(phase1.thermo().he());
+    carry(phase2.thermo().he());
+    carry(phase1.thermo().rho());
+    carry(phase2.thermo().rho());
+    carry(dpdt);
+    // the mixture flux, rebuilt by the stock solver from the phase fluxes
+    // with alpha2 interpolated rather than as 1 - alpha1 (round-off)
+    {
+        phi.writeOpt() = IOobject::AUTO_WRITE;
+        IOobject io
+        (
+            phi.name(),
+            runTime.timeName(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        );
+        if (restarted && io.typeHeaderOk<surfaceScalarField>(true))
+        {
+            Info<< "Reading " << phi.name() << " for an exact restart" << endl;
+            phi = surfaceScalarField(io, mesh);
+        }
+    }
+
+    // A field's old-time level is made when it is first asked for, as a copy
+    // of the field at that moment.  In a continuing run every level already
+    // holds the previous time step; on a restart, make them now, from the
+    // state read, before the first time step modifies any field.
+    if (restarted)
+    {
+        for (const word& name : mesh.sortedNames<volScalarField>())
+        {
+            mesh.lookupObjectRef<volScalarField>(name).oldTime();
+        }
+        for (const word& name : mesh.sortedNames<volVectorField>())
+        {
+            mesh.lookupObjectRef<volVectorField>(name).oldTime();
+        }
+        for (const word& name : mesh.sortedNames<surfaceScalarField>())
+        {
+            mesh.lookupObjectRef<surfaceScalarField>(name).oldTime();
+        }
+    }
+}
