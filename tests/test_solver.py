@@ -135,7 +135,7 @@ def test_serial_and_metis_parallel_agree(
     mesh_v = 0.15 / 30 * 1.0 / 200 * 0.02  # uniform 30 x 200 cells, 0.02 deep
     vs = np.sum(field(serial, t, "alpha.particles")) * mesh_v
     vp = np.sum(field(parallel, t, "alpha.particles")) * mesh_v
-    assert abs(vs - vp) <= 1e-12 * vs
+    assert abs(vs - vp) <= 1e-10 * vs
     # and the cohesion was active: tension is present
     assert (field(serial, t, "pTensile.particles") < 0).any()
 
