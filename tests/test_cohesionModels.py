@@ -20,9 +20,7 @@ from conftest import Runner
 
 RHO, D, G = 1500.0, 148e-6, 9.81
 ALPHA_MAX = 0.63
-COLUMNS = (
-    "alpha Theta gammaDot sigmaC tauY WbyX muCoh pT pFC pCoh pPrime K".split()
-)
+COLUMNS = "alpha Theta gammaDot sigmaC tauY WbyX muCoh pT pFC pCoh pPrime K".split()
 F_PHI = (5e-4, 4.8e-3, -2.15e-2, 2.49e-2)
 
 
@@ -31,21 +29,24 @@ def write_case(case: Path, n: int) -> None:
     (case / "constant").mkdir(exist_ok=True)
     header = "FoamFile { version 2.0; format ascii; class dictionary; object %s; }\n"
     (case / "system/controlDict").write_text(
-        header % "controlDict"
+        header
+        % "controlDict"
         + "application none;\nstartFrom startTime;\nstartTime 0;\n"
         "stopAt endTime;\nendTime 1;\ndeltaT 1;\nwriteControl timeStep;\n"
         "writeInterval 1;\n"
     )
     (case / "system/fvSchemes").write_text(
-        header % "fvSchemes"
+        header
+        % "fvSchemes"
         + "ddtSchemes { default Euler; }\ngradSchemes { default Gauss linear; }\n"
         "divSchemes { default none; }\nlaplacianSchemes { default none; }\n"
-        "interpolationSchemes { default linear; }\nsnGradSchemes { default corrected; }\n"
+        "interpolationSchemes { default linear; }\n"
+        "snGradSchemes { default corrected; }\n"
     )
     (case / "system/fvSolution").write_text(header % "fvSolution")
     (case / "system/blockMeshDict").write_text(
-        header % "blockMeshDict"
-        + "vertices ((0 0 0) (1 0 0) (1 1 0) (0 1 0) (0 0 1) (1 0 1) (1 1 1) (0 1 1));\n"
+        header % "blockMeshDict" + "vertices ((0 0 0) (1 0 0) (1 1 0) (0 1 0)"
+        " (0 0 1) (1 0 1) (1 1 1) (0 1 1));\n"
         f"blocks (hex (0 1 2 3 4 5 6 7) ({n} 1 1) simpleGrading (1 1 1));\n"
         "boundary ( walls { type wall; faces ((0 4 7 3) (1 2 6 5) (0 1 5 4)"
         " (3 7 6 2) (0 3 2 1) (4 5 6 7)); } );\n"
@@ -70,9 +71,10 @@ def evaluate(
     n = len(alpha)
     theta = [1e-3] * n if theta is None else theta
     gamma_dot = [1.0] * n if gamma_dot is None else gamma_dot
-    if not (case / "constant/polyMesh").is_dir() or getattr(
-        evaluate, "_n", {}
-    ).get(case) != n:
+    if (
+        not (case / "constant/polyMesh").is_dir()
+        or getattr(evaluate, "_n", {}).get(case) != n
+    ):
         write_case(case, n)
         foam(["blockMesh"], cwd=case, log="log.blockMesh")
         evaluate._n = {**getattr(evaluate, "_n", {}), case: n}  # type: ignore[attr-defined]
@@ -88,13 +90,17 @@ def evaluate(
         assert proc.returncode != 0, "expected a fatal error"
         return proc.stdout + proc.stderr
     rows = np.array(
-        [[float(v) for v in line.split()[1:]] for line in proc.stdout.splitlines()
-         if line.startswith("row ")]
+        [
+            [float(v) for v in line.split()[1:]]
+            for line in proc.stdout.splitlines()
+            if line.startswith("row ")
+        ]
     )
     return {name: rows[:, i] for i, name in enumerate(COLUMNS)}
 
 
 # -- Independent restatement of the spec ------------------------------------
+
 
 def sigma_c(n_bo: float) -> float:
     return math.pi / 6 * n_bo * RHO * G * D
@@ -153,7 +159,11 @@ STATES = [
 def test_closures_against_hand_values(foam: Runner, case: Path, method: str) -> None:
     alpha, theta, gd = (list(v) for v in zip(*STATES, strict=True))
     out = evaluate(
-        foam, case, alpha, theta, gd,
+        foam,
+        case,
+        alpha,
+        theta,
+        gd,
         coeffs=f"N_Bo 960; alphaCoh1 5e-2; alphaCoh3 0.7; aW 2; lambertW {method};",
     )
     assert isinstance(out, dict)
@@ -174,7 +184,10 @@ def test_closures_against_hand_values(foam: Runner, case: Path, method: str) -> 
         }
         for name, value in expected.items():
             assert out[name][i] == pytest.approx(value, rel=1e-12, abs=1e-300), (
-                name, e, th, g,
+                name,
+                e,
+                th,
+                g,
             )
     # sanity of the scale itself: sigma_c = F_coh,max/d^2, F = N_Bo m_p g
     m_p = RHO * math.pi * D**3 / 6
@@ -192,7 +205,9 @@ def fd_check(
     fd = (out["pCoh"][n : 2 * n] - out["pCoh"][2 * n :]) / (2 * h)
     analytic = out["pPrime"][:n]
     scale = np.maximum(np.abs(analytic), 1e-8 * sigma_c(960))
-    assert np.max(np.abs(fd - analytic) / scale) < 1e-6, list(zip(points, fd, analytic))
+    assert np.max(np.abs(fd - analytic) / scale) < 1e-6, list(
+        zip(points, fd, analytic, strict=True)
+    )
     # and the derivative really changes sign: tension below, force chains above
     assert analytic.min() < 0 < analytic.max() or not capped
 
@@ -205,8 +220,11 @@ def test_pressure_derivative_capped(foam: Runner, case: Path) -> None:
 def test_pressure_derivative_unlimited(foam: Runner, case: Path) -> None:
     points = [0.01, 0.3, 0.4999, 0.5001, 0.55, 0.599, 0.6005, 0.61, 0.62]
     fd_check(
-        foam, case, points,
-        "N_Bo 960; alphaCoh1 5e-2; alphaCoh2 1e-2; jammingLimit unlimited;", False,
+        foam,
+        case,
+        points,
+        "N_Bo 960; alphaCoh1 5e-2; alphaCoh2 1e-2; jammingLimit unlimited;",
+        False,
     )
 
 
@@ -235,8 +253,12 @@ def test_finite_at_the_limits(foam: Runner, case: Path) -> None:
     alpha = [0.0, 0.0, 0.3, 0.6, ALPHA_MAX, 1e-300]
     theta = [0.0, 1.0, 0.0, 0.0, 0.0, 0.0]
     gd = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    for coeffs in ("N_Bo 960; alphaCoh1 10;", "N_Bo 0;", "Fmax 0;",
-                   "N_Bo 3840; jammingLimit unlimited; lambertW exact;"):
+    for coeffs in (
+        "N_Bo 960; alphaCoh1 10;",
+        "N_Bo 0;",
+        "Fmax 0;",
+        "N_Bo 3840; jammingLimit unlimited; lambertW exact;",
+    ):
         out = evaluate(foam, case, alpha, theta, gd, coeffs=coeffs)
         assert isinstance(out, dict)
         for name, values in out.items():

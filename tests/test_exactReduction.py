@@ -27,23 +27,58 @@ def prepare(foam: Runner, case: Path) -> None:
         shutil.copy(case / "0" / f"{name}.orig", case / "0" / name)
     foam(["setFields"], cwd=case, log="log.setFields")
     for entry, value in (
-        ("endTime", END), ("writeInterval", END), ("writePrecision", "17"),
+        ("endTime", END),
+        ("writeInterval", END),
+        ("writePrecision", "17"),
     ):
-        foam(["foamDictionary", "-entry", entry, "-set", value,
-              case / "system/controlDict"])
+        foam(
+            [
+                "foamDictionary",
+                "-entry",
+                entry,
+                "-set",
+                value,
+                case / "system/controlDict",
+            ]
+        )
 
 
 def make_cohesive(foam: Runner, case: Path, model: str, extra: str = "") -> None:
     d = case / TURB
-    foam(["foamDictionary", "-entry", "RAS/RASModel", "-set",
-          "cohesiveKineticTheory", d])
-    foam(["foamDictionary", "-entry", "RAS/kineticTheoryCoeffs/cohesionModel",
-          "-add", model, d])
+    foam(
+        ["foamDictionary", "-entry", "RAS/RASModel", "-set", "cohesiveKineticTheory", d]
+    )
+    foam(
+        [
+            "foamDictionary",
+            "-entry",
+            "RAS/kineticTheoryCoeffs/cohesionModel",
+            "-add",
+            model,
+            d,
+        ]
+    )
     if extra:
-        foam(["foamDictionary", "-entry", "RAS/kineticTheoryCoeffs/GuCoeffs",
-              "-add", extra, d])
-    foam(["foamDictionary", "-entry", "libs", "-add",
-          '("libcohesiveKineticTheoryModels.so")', case / "system/controlDict"])
+        foam(
+            [
+                "foamDictionary",
+                "-entry",
+                "RAS/kineticTheoryCoeffs/GuCoeffs",
+                "-add",
+                extra,
+                d,
+            ]
+        )
+    foam(
+        [
+            "foamDictionary",
+            "-entry",
+            "libs",
+            "-add",
+            '("libcohesiveKineticTheoryModels.so")',
+            case / "system/controlDict",
+        ]
+    )
 
 
 def read(case: Path, name: str) -> np.ndarray:
@@ -51,9 +86,7 @@ def read(case: Path, name: str) -> np.ndarray:
 
 
 @pytest.fixture(scope="module")
-def stock_run(
-    foam: Runner, tmp_path_factory: pytest.TempPathFactory
-) -> Path:
+def stock_run(foam: Runner, tmp_path_factory: pytest.TempPathFactory) -> Path:
     from conftest import STOCK_TUTORIALS, copy_case
 
     case = copy_case(

@@ -15,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+
 from conftest import FOAM_ENV, STOCK_TUTORIALS, TOP, Runner, copy_case
 
 FLUIDISED_BED = STOCK_TUTORIALS / "multiphase/twoPhaseEulerFoam/RAS/fluidisedBed"
@@ -120,7 +121,7 @@ def read_dat(path: Path) -> tuple[list[str], list[list[str]]]:
 
 def last_row(path: Path) -> dict[str, float]:
     header, rows = read_dat(path)
-    return {k: float(v) for k, v in zip(header, rows[-1]) if k != "regime"}
+    return {k: float(v) for k, v in zip(header, rows[-1], strict=True) if k != "regime"}
 
 
 def out(case: Path, name: str, fname: str, start: str = "0") -> Path:
@@ -361,7 +362,8 @@ def test_serial_equals_parallel(
     set_control(case, "", writePrecision="17")
     par = clone(case, tmp_path / "random-parallel")
     (par / "system/decomposeParDict").write_text(
-        "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
+        "FoamFile { version 2.0; format ascii; class dictionary;"
+        " object decomposeParDict; }\n"
         "numberOfSubdomains 2;\nmethod simple;\n"
         "coeffs { n (2 1 1); }\nsimpleCoeffs { n (2 1 1); delta 0.001; }\n"
     )

@@ -29,8 +29,11 @@ def _evaluate(foam: Runner, xs: list[str]) -> np.ndarray:
 @pytest.fixture(scope="module")
 def table(foam: Runner) -> tuple[np.ndarray, np.ndarray]:
     ref = _reference()
-    xs = [line.split()[0] for line in (HERE / "reference.dat").read_text().splitlines()
-          if not line.startswith("#")]
+    xs = [
+        line.split()[0]
+        for line in (HERE / "reference.dat").read_text().splitlines()
+        if not line.startswith("#")
+    ]
     return ref, _evaluate(foam, xs)
 
 

@@ -37,9 +37,15 @@ def test_user_library_outside_repo_selected_by_stock_solver(
     user = Runner(env)
     # exactly what a user types, through bash: source etc/bashrc; wmake libso
     user(
-        ["bash", "-c", 'export FOAM_USER_LIBBIN_KEEP="$FOAM_USER_LIBBIN"; '
-         'source "$1/etc/bashrc"; export FOAM_USER_LIBBIN="$FOAM_USER_LIBBIN_KEEP"; '
-         "wmake libso", "bash", str(TOP)],
+        [
+            "bash",
+            "-c",
+            'export FOAM_USER_LIBBIN_KEEP="$FOAM_USER_LIBBIN"; '
+            'source "$1/etc/bashrc"; export FOAM_USER_LIBBIN="$FOAM_USER_LIBBIN_KEEP"; '
+            "wmake libso",
+            "bash",
+            str(TOP),
+        ],
         cwd=src,
         log="log.wmake",
     )
@@ -48,8 +54,11 @@ def test_user_library_outside_repo_selected_by_stock_solver(
     case = stock_fluidised_bed
     prepare(user, case)
     set_entry(
-        user, case, "constant/turbulenceProperties.particles",
-        "RAS/kineticTheoryCoeffs/radialModel", "uniformRadial",
+        user,
+        case,
+        "constant/turbulenceProperties.particles",
+        "RAS/kineticTheoryCoeffs/radialModel",
+        "uniformRadial",
     )
     set_entry(user, case, "system/controlDict", "libs", '("libuniformRadial.so")')
     log = user(["twoPhaseEulerFoam"], cwd=case, log="log.twoPhaseEulerFoam").stdout

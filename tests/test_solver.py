@@ -50,8 +50,13 @@ def make_cohesive(foam: Runner, case: Path, coeffs: str) -> None:
     set_entry(foam, case, TURB, "RAS/RASModel", "cohesiveKineticTheory")
     add_entry(foam, case, TURB, "RAS/kineticTheoryCoeffs/cohesionModel", "Gu")
     add_entry(foam, case, TURB, "RAS/kineticTheoryCoeffs/GuCoeffs", coeffs)
-    add_entry(foam, case, "system/controlDict", "libs",
-              '("libcohesiveKineticTheoryModels.so")')
+    add_entry(
+        foam,
+        case,
+        "system/controlDict",
+        "libs",
+        '("libcohesiveKineticTheoryModels.so")',
+    )
 
 
 def tighten_solvers(case: Path) -> None:
@@ -81,8 +86,9 @@ def test_same_as_stock_without_cohesion(foam: Runner, tmp_path: Path) -> None:
     stock = stock_case(foam, tmp_path / "stock", 50, 50)
     ours = copy_case(stock, tmp_path / "ours")
     foam(["twoPhaseEulerFoam"], cwd=stock, log="log.twoPhaseEulerFoam")
-    log = foam(["cohesiveTwoPhaseEulerFoam"], cwd=ours,
-               log="log.cohesiveTwoPhaseEulerFoam").stdout
+    log = foam(
+        ["cohesiveTwoPhaseEulerFoam"], cwd=ours, log="log.cohesiveTwoPhaseEulerFoam"
+    ).stdout
     assert "Tension Courant Number max: 0 " in log
     t = "0.01"
     for name in ("alpha.particles", "U.particles", "U.air", "Theta.particles", "p"):
@@ -110,8 +116,11 @@ def serial_and_parallel(
     foam(["cohesiveTwoPhaseEulerFoam"], cwd=serial, log="log.serial")
     log = foam(["decomposePar"], cwd=parallel, log="log.decomposePar").stdout
     assert "Selecting decompositionMethod metis" in log
-    foam([*mpirun(2), "cohesiveTwoPhaseEulerFoam", "-parallel"], cwd=parallel,
-         log="log.parallel")
+    foam(
+        [*mpirun(2), "cohesiveTwoPhaseEulerFoam", "-parallel"],
+        cwd=parallel,
+        log="log.parallel",
+    )
     foam(["reconstructPar", "-latestTime"], cwd=parallel, log="log.reconstructPar")
     return serial, parallel
 
@@ -152,8 +161,10 @@ def test_serial_and_metis_parallel_agree_to_1e8(
 ) -> None:
     serial, parallel = serial_and_parallel
     for name in PARALLEL_FIELDS:
-        assert rel_diff(field(serial, "0.004", name),
-                        field(parallel, "0.004", name)) <= 1e-8, name
+        assert (
+            rel_diff(field(serial, "0.004", name), field(parallel, "0.004", name))
+            <= 1e-8
+        ), name
 
 
 def test_restart_continues_exactly(foam: Runner, tmp_path: Path) -> None:
@@ -174,8 +185,7 @@ def test_restart_continues_exactly(foam: Runner, tmp_path: Path) -> None:
 
     t = "0.008"
     worst = 0.0
-    for name in ("alpha.particles", "U.particles", "U.air", "Theta.particles",
-                 "p_rgh"):
+    for name in ("alpha.particles", "U.particles", "U.air", "Theta.particles", "p_rgh"):
         diff = rel_diff(field(full, t, name), field(restarted, t, name))
         worst = max(worst, diff)
         assert diff <= 1e-10, (name, diff)
@@ -192,13 +202,22 @@ def test_time_step_log_names_the_limit(foam: Runner, tmp_path: Path) -> None:
     set_entry(foam, case, control, "maxDeltaT", "5e-4")
     add_entry(foam, case, control, "maxAlphaCo", "0.05")
     log = foam(["cohesiveTwoPhaseEulerFoam"], cwd=case, log="log.run").stdout
-    limits = [line.split()[-1] for line in log.splitlines()
-              if line.startswith("deltaT = ")]
-    assert limits and set(limits) <= {"maxCo", "maxAlphaCo", "maxTensionCo",
-                                      "maxDeltaT", "growth"}
+    limits = [
+        line.split()[-1] for line in log.splitlines() if line.startswith("deltaT = ")
+    ]
+    assert limits and set(limits) <= {
+        "maxCo",
+        "maxAlphaCo",
+        "maxTensionCo",
+        "maxDeltaT",
+        "growth",
+    }
     assert "maxAlphaCo" in limits
-    alpha_co = [float(line.split()[4]) for line in log.splitlines()
-                if line.startswith("Phase-fraction Courant Number max:")]
+    alpha_co = [
+        float(line.split()[4])
+        for line in log.splitlines()
+        if line.startswith("Phase-fraction Courant Number max:")
+    ]
     # once limited, the phase-fraction Courant number stays near its bound
     assert max(alpha_co[len(alpha_co) // 2 :]) <= 0.05 * 1.25
 
@@ -209,15 +228,25 @@ def test_divergence_guard_stops_cleanly(foam: Runner, tmp_path: Path) -> None:
     make_cohesive(foam, case, GU)
     foam(["cohesiveTwoPhaseEulerFoam"], cwd=case, log="log.good")
     assert (case / "0.002" / "alpha.particles").is_file()
-    set_entry(foam, case, TURB, "RAS/kineticTheoryCoeffs/GuCoeffs",
-              "{ N_Bo 3840; alphaCoh1 30; }")
+    set_entry(
+        foam,
+        case,
+        TURB,
+        "RAS/kineticTheoryCoeffs/GuCoeffs",
+        "{ N_Bo 3840; alphaCoh1 30; }",
+    )
     control = "system/controlDict"
     set_entry(foam, case, control, "startFrom", "latestTime")
     set_entry(foam, case, control, "deltaT", "1e-3")
     set_entry(foam, case, control, "endTime", "0.1")
     set_entry(foam, case, control, "writeInterval", "50")
-    proc = foam(["cohesiveTwoPhaseEulerFoam"], cwd=case, log="log.diverge",
-                check=False, timeout=900)
+    proc = foam(
+        ["cohesiveTwoPhaseEulerFoam"],
+        cwd=case,
+        log="log.diverge",
+        check=False,
+        timeout=900,
+    )
     out = proc.stdout + proc.stderr
     assert proc.returncode != 0
     # which field, where and when
@@ -227,8 +256,14 @@ def test_divergence_guard_stops_cleanly(foam: Runner, tmp_path: Path) -> None:
     # the last good time step is on disk, complete, finite and bounded
     written = out.split("writing the last good time step ")[1].split()[0]
     assert float(written) > 0.002
-    for name in ("alpha.particles", "U.particles", "U.air", "p", "p_rgh",
-                 "Theta.particles"):
+    for name in (
+        "alpha.particles",
+        "U.particles",
+        "U.air",
+        "p",
+        "p_rgh",
+        "Theta.particles",
+    ):
         values = field(case, written, name)
         assert np.all(np.isfinite(values)), name
     alpha = field(case, written, "alpha.particles")
