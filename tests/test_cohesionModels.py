@@ -309,3 +309,24 @@ def test_unknown_cohesion_model(foam: Runner, case: Path) -> None:
     assert isinstance(message, str)
     assert "Unknown cohesionModel type Gus" in message
     assert "Gu" in message and "none" in message
+
+
+def test_annotated_dictionary_is_valid(foam: Runner, case: Path) -> None:
+    """etc/caseDicts/cohesiveKineticTheory: its GuCoeffs construct the model
+    and give the documented defaults' values (alpha_coh,1 = 3e-3)."""
+    from conftest import TOP
+
+    annotated = TOP / "etc/caseDicts/cohesiveKineticTheory"
+    body = foam(
+        [
+            "foamDictionary",
+            "-entry",
+            "RAS/kineticTheoryCoeffs/GuCoeffs",
+            "-value",
+            annotated,
+        ]
+    ).stdout
+    coeffs = body.strip().strip("{}").strip()
+    out = evaluate(foam, case, [0.3, 0.55], coeffs=coeffs)
+    assert isinstance(out, dict)
+    assert out["pT"][0] == pytest.approx(-3e-3 * sigma_c(960) * 0.09, rel=1e-12)
