@@ -22,10 +22,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from foamlib import FoamFile
+
 from cohesivefoam import analysis, outputs, plots, regimes, runner, study, summary
 from cohesivefoam.cli import main
 from cohesivefoam.regimes import Evidence, Thresholds, classify
-from foamlib import FoamFile
 
 HERE = Path(__file__).resolve().parent
 FAKE = HERE / "studytool"

@@ -14,9 +14,10 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from foamlib import FoamFieldFile, FoamFile
+
 from cohesivefoam import umf
 from conftest import TOP, Runner, copy_case
-from foamlib import FoamFieldFile, FoamFile
 
 TUTORIALS = TOP / "tutorials/cohesiveFluidisedBed"
 
