@@ -95,7 +95,7 @@ class Mode:
 
 
 FULL = Mode("full", "coarse", 30, "fine", 10, 10_000_000, "preview", 0.05)
-QUICK = Mode("quick", "preview", 20, "preview", 5, 2_000_000, "preview", 0.01)
+QUICK = Mode("quick", "preview", 20, "preview", 3, 2_000_000, "preview", 0.01)
 
 
 @dataclass
@@ -612,7 +612,7 @@ def section_scaling(
         rows.append(
             Row(
                 "memory",
-                f"{variant.name}, 2D -> pseudo-2D",
+                f"{variant.name} 2D -> pseudo-2D",
                 "marginal RSS per cell",
                 "kB/cell",
                 cells,
