@@ -25,22 +25,27 @@ Foam::RASModels::cohesiveKineticTheoryModel::phaseField
 (
     const word& name,
     const dimensionSet& dims,
-    const IOobject::writeOption wOpt
+    const IOobject::writeOption wOpt,
+    const bool readIfPresent
 ) const
 {
-    return volScalarField
+    IOobject io
     (
-        IOobject
-        (
-            IOobject::groupName(name, phase_.name()),
-            U_.time().timeName(),
-            U_.mesh(),
-            IOobject::NO_READ,
-            wOpt
-        ),
+        IOobject::groupName(name, phase_.name()),
+        U_.time().timeName(),
         U_.mesh(),
-        dimensionedScalar(dims, Zero)
+        readIfPresent ? IOobject::READ_IF_PRESENT : IOobject::NO_READ,
+        wOpt
     );
+
+    if (readIfPresent && io.typeHeaderOk<volScalarField>(true))
+    {
+        Info<< "Reading " << io.name() << " for an exact restart" << endl;
+        return volScalarField(io, U_.mesh());
+    }
+
+    io.readOpt() = IOobject::NO_READ;
+    return volScalarField(io, U_.mesh(), dimensionedScalar(dims, Zero));
 }
 
 
@@ -62,6 +67,21 @@ Foam::RASModels::cohesiveKineticTheoryModel::magG() const
     }
 
     return mag(*gPtr);
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::RASModels::cohesiveKineticTheoryModel::bulkViscosity
+(
+    const volScalarField& alpha,
+    const volScalarField& da
+) const
+{
+    // Lun et al. (1984), from the current Theta and gs0
+    const volScalarField ThetaSqrt("sqrtTheta", sqrt(Theta_));
+    return
+        (4.0/3.0)*sqr(alpha)*da*gs0_*(1.0 + e_)*ThetaSqrt
+       /sqrt(constant::mathematical::pi);
 }
 
 
@@ -95,8 +115,7 @@ void Foam::RASModels::cohesiveKineticTheoryModel::solveTheta
 
     const volScalarField ThetaSqrt("sqrtTheta", sqrt(Theta_));
 
-    // Bulk viscosity (Lun et al. 1984)
-    lambda_ = (4.0/3.0)*sqr(alpha)*da*gs0_*(1.0 + e_)*ThetaSqrt/sqrtPi;
+    lambda_ = bulkViscosity(alpha, da);
 
     // Collisional-kinetic stress whose work produces pseudo-thermal energy
     const volSymmTensorField tau
@@ -241,13 +260,9 @@ void Foam::RASModels::cohesiveKineticTheoryModel::updateViscosities
 )
 {
     const volScalarField& rho = phase_.rho();
-    const scalar sqrtPi = sqrt(constant::mathematical::pi);
 
     nut_ = viscosityModel_->nu(alpha, Theta_, gs0_, rho, da, e_);
-
-    const volScalarField ThetaSqrt("sqrtTheta", sqrt(Theta_));
-
-    lambda_ = (4.0/3.0)*sqr(alpha)*da*gs0_*(1.0 + e_)*ThetaSqrt/sqrtPi;
+    lambda_ = bulkViscosity(alpha, da);
 
     // Kinetic-collisional dynamic viscosity, kept for the diagnostics
     const volScalarField muKT("muKT", rho*nut_);
@@ -408,8 +423,12 @@ Foam::RASModels::cohesiveKineticTheoryModel::cohesiveKineticTheoryModel
         ),
         U.mesh()
     ),
-    lambda_(phaseField("lambda", dimViscosity, IOobject::NO_WRITE)),
-    gs0_(phaseField("gs0", dimless, IOobject::NO_WRITE)),
+    // lambda and gs0 are what correct() leaves for the next time step's
+    // momentum equations and wall conditions: written, and read back when
+    // present, so that a restart continues exactly (a fresh start has none
+    // and begins, as the stock model does, with zero)
+    lambda_(phaseField("lambda", dimViscosity, IOobject::AUTO_WRITE, true)),
+    gs0_(phaseField("gs0", dimless, IOobject::AUTO_WRITE, true)),
     kappa_
     (
         phaseField("kappa", dimensionSet(1, -1, -1, 0, 0), IOobject::NO_WRITE)
@@ -451,19 +470,6 @@ Foam::RASModels::cohesiveKineticTheoryModel::cohesiveKineticTheoryModel
 
     read();
     updateSigmaC();
-
-    // The fields correct() leaves for the next time step's momentum
-    // equations (lambda) and wall conditions (gs0) are not written; rebuild
-    // them from the state read, as correct() made them, so that a restart
-    // continues exactly
-    {
-        const volScalarField alphaPos(max(alpha_, scalar(0)));
-        gs0_ = radialModel_->g0(alphaPos, alphaMinFriction_, alphaMax_);
-        const volScalarField ThetaSqrt("sqrtTheta", sqrt(Theta_));
-        lambda_ =
-            (4.0/3.0)*sqr(alphaPos)*phase_.d()*gs0_*(1.0 + e_)*ThetaSqrt
-           /sqrt(constant::mathematical::pi);
-    }
 
     if (type == typeName)
     {

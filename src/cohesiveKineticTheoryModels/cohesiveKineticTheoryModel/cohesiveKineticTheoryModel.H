@@ -167,16 +167,25 @@ class cohesiveKineticTheoryModel
 
     // Private Member Functions
 
-        //- A field of this phase named <name>.<phase>
+        //- A field of this phase named <name>.<phase>, zero or, with
+        //  readIfPresent, read from the time directory when there
         volScalarField phaseField
         (
             const word& name,
             const dimensionSet& dims,
-            const IOobject::writeOption wOpt
+            const IOobject::writeOption wOpt,
+            const bool readIfPresent = false
         ) const;
 
         //- |g| from the registry
         dimensionedScalar magG() const;
+
+        //- Bulk viscosity lambda (Lun et al. 1984) from Theta and gs0
+        tmp<volScalarField> bulkViscosity
+        (
+            const volScalarField& alpha,
+            const volScalarField& da
+        ) const;
 
         //- Recompute sigma_c from the phase's density and diameter
         void updateSigmaC();
