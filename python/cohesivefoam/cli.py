@@ -3,6 +3,7 @@
 cohesivefoam regime-map --nbo 48,960,3840 --alpha-coh1 0.01,0.05 --u-ratio 5
 cohesivefoam plot regimeMap
 cohesivefoam summary regimeMap/NBo960_aCoh0.05_u5
+cohesivefoam pictures run/liBed2D
 """
 
 from __future__ import annotations
@@ -206,6 +207,13 @@ def main(argv: list[str] | None = None) -> int:
     p_sum = sub.add_parser("summary", help="print one case's outcome")
     p_sum.add_argument("case", type=Path, metavar="CASE")
     p_sum.add_argument("--average-from", type=float, help="averaging window start")
+    p_pic = sub.add_parser(
+        "pictures", help="draw one case's pictures (PNG in CASE/pictures)"
+    )
+    p_pic.add_argument("case", type=Path, metavar="CASE")
+    p_pic.add_argument(
+        "--out", type=Path, help="output directory (default CASE/pictures)"
+    )
     args = parser.parse_args(argv)
 
     if args.version:
@@ -231,6 +239,16 @@ def main(argv: list[str] | None = None) -> int:
                     f"{args.case} is not an OpenFOAM case (no system/controlDict)"
                 )
             print(format_summary(summary_lines(args.case, args.average_from)))
+            return 0
+        if args.command == "pictures":
+            from cohesivefoam.pictures import PicturesError, make_pictures
+
+            try:
+                files = make_pictures(args.case, args.out)
+            except PicturesError as err:
+                raise StudyError(str(err)) from None
+            for path in files:
+                print(os.fspath(path))
             return 0
     except StudyError as err:
         print(f"cohesivefoam: error: {err}", file=sys.stderr)

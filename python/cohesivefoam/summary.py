@@ -76,6 +76,16 @@ def summary_lines(
         lines.append((f"output {filename}", path))
     for log in logs:
         lines.append(("log", str(log)))
+    foam_files = sorted(case.glob("*.foam"))
+    if foam_files or (case / "VTK").is_dir():
+        where = [str(p) for p in foam_files]
+        if (case / "VTK").is_dir():
+            where.append(str(case / "VTK"))
+        lines.append(("ParaView", " and ".join(where)))
+    pictures = sorted((case / "pictures").glob("*.png"))
+    if pictures:
+        names = ", ".join(p.name for p in pictures)
+        lines.append(("pictures", f"{case / 'pictures'}: {names}"))
     return lines
 
 

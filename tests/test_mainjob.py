@@ -1,0 +1,402 @@
+"""The main job (top-level ./Allrun) and its pictures (cohesivefoam.pictures).
+
+The slow test runs the whole job on a very short window into a temporary run
+directory; the fast ones draw the pictures of small synthetic cases whose
+fields are known, so that what the pictures compute can be checked.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import time
+from pathlib import Path
+
+import matplotlib.image
+import numpy as np
+import pytest
+
+from cohesivefoam import cli, pictures
+from cohesivefoam.summary import format_summary, summary_lines
+from conftest import FOAM_ENV, TOP, Runner
+
+TUTORIAL = TOP / "tutorials" / "cohesiveFluidisedBed" / "liBed2D"
+PNGS = (
+    "voidage.png",
+    "snapshots.png",
+    "tensile.png",
+    "voidageMean.png",
+    "cdf.png",
+    "profile.png",
+)
+
+
+# ---------------------------------------------------------------------------
+# Synthetic cases
+
+
+def _header(cls: str, name: str) -> str:
+    return (
+        "FoamFile\n{\n    version 2.0;\n    format ascii;\n"
+        f"    class {cls};\n    object {name};\n}}\n"
+    )
+
+
+def write_scalar(path: Path, values: np.ndarray, dims: str = "[0 0 0 0 0 0 0]") -> None:
+    body = "\n".join(f"{v:.10g}" for v in values)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(
+        _header("volScalarField", path.name)
+        + f"dimensions {dims};\n"
+        + f"internalField nonuniform List<scalar>\n{len(values)}\n(\n{body}\n);\n"
+        + "boundaryField\n{\n}\n"
+    )
+
+
+def write_vector(path: Path, values: np.ndarray) -> None:
+    body = "\n".join(f"({x:.10g} {y:.10g} {z:.10g})" for x, y, z in values)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(
+        _header("volVectorField", path.name)
+        + "dimensions [0 1 0 0 0 0 0];\n"
+        + f"internalField nonuniform List<vector>\n{len(values)}\n(\n{body}\n);\n"
+        + "boundaryField\n{\n}\n"
+    )
+
+
+NX, NY, DX = 4, 10, 0.005  # a 20 mm x 50 mm bed of 5 mm cells
+TIMES = (0.0, 0.1, 0.2, 0.3)
+
+
+def centres() -> np.ndarray:
+    # OpenFOAM's blockMesh order: x fastest, then y
+    iy, ix = np.divmod(np.arange(NX * NY), NX)
+    return np.c_[(ix + 0.5) * DX, (iy + 0.5) * DX, np.full(NX * NY, 0.001)]
+
+
+def alpha_at(t: float) -> np.ndarray:
+    """A packed bed in the lower half, a bubble whose size grows with t."""
+    c = centres()
+    alpha = np.where(c[:, 1] < 0.025, 0.55, 0.0)
+    bubble = (np.abs(c[:, 0] - 0.0125) < 0.004) & (np.abs(c[:, 1] - 0.0125) < 0.05 * t)
+    alpha[bubble] = 0.05
+    return alpha
+
+
+def ps_at(t: float) -> np.ndarray:
+    """Compressive at the bottom, tensile (-2 Pa) in the top row of the bed."""
+    c = centres()
+    ps = np.where(c[:, 1] < 0.025, 100.0 * (0.025 - c[:, 1]) / 0.025, 0.0)
+    ps[(c[:, 1] > 0.020) & (c[:, 1] < 0.025)] = -2.0 - t
+    return ps
+
+
+@pytest.fixture
+def synthetic_case(tmp_path: Path) -> Path:
+    case = tmp_path / "bed"
+    (case / "system").mkdir(parents=True)
+    (case / "system" / "controlDict").write_text(
+        _header("dictionary", "controlDict") + "application none;\n"
+    )
+    (case / "system" / "runOptions").write_text("N_Bo 48;\naverageStart 0.15;\n")
+    (case / "constant").mkdir()
+    (case / "constant" / "cohesionParameters").write_text(
+        _header("dictionary", "cohesionParameters")
+        + "N_Bo 960;\nalphaCoh1 5e-2;\numf 1.73e-2;\nUbyUmf 5;\nH0 0.025;\n"
+    )
+    for t in TIMES:
+        d = case / f"{t:g}"
+        write_scalar(d / "alpha.particles", alpha_at(t))
+        if t > 0:
+            write_scalar(d / "ps.particles", ps_at(t), "[1 -1 -2 0 0 0 0]")
+            rtau = np.where(alpha_at(t) > 0.3, 0.1, 10.0)
+            write_scalar(d / "Rtau.particles", rtau)
+    write_vector(case / f"{TIMES[-1]:g}" / "C", centres())
+    return case
+
+
+def _png_size(path: Path) -> tuple[int, int]:
+    image = matplotlib.image.imread(path)
+    return image.shape[1], image.shape[0]
+
+
+def _assert_picture(path: Path, min_bytes: int = 15_000) -> None:
+    assert path.is_file(), path
+    assert path.stat().st_size > min_bytes, (path, path.stat().st_size)
+    width, height = _png_size(path)
+    assert width >= 400 and height >= 400, (path, width, height)
+    image = matplotlib.image.imread(path)
+    # not a blank canvas: many distinct colours
+    assert len(np.unique(image.reshape(-1, image.shape[-1]), axis=0)) > 50
+
+
+# ---------------------------------------------------------------------------
+# Fast tests
+
+
+def test_grid_is_structured_and_matches_blockmesh_order() -> None:
+    grid = pictures.make_grid(centres())
+    assert grid.shape == (NY, NX)
+    assert grid.image_index is not None
+    assert grid.x_edges is not None and grid.y_edges is not None
+    np.testing.assert_allclose(grid.x_edges, np.arange(NX + 1) * DX, atol=1e-12)
+    np.testing.assert_allclose(grid.y_edges, np.arange(NY + 1) * DX, atol=1e-12)
+    np.testing.assert_array_equal(grid.image_index, np.arange(NX * NY))
+    assert grid.extent == pytest.approx((0.0, NX * DX, 0.0, NY * DX))
+
+
+def test_unstructured_centres_fall_back_to_triangulation() -> None:
+    rng = np.random.default_rng(1)
+    grid = pictures.make_grid(np.c_[rng.random(30), rng.random(30), np.zeros(30)])
+    assert grid.image_index is None
+    h, a = pictures.lateral_profile(grid, np.ones(30), 5)
+    assert len(h) == 5
+    np.testing.assert_allclose(a[np.isfinite(a)], 1.0)
+
+
+def test_lateral_profile_is_the_row_mean() -> None:
+    grid = pictures.make_grid(centres())
+    values = alpha_at(0.3)
+    heights, profile = pictures.lateral_profile(grid, values, 50)
+    expected = values.reshape(NY, NX).mean(axis=1)
+    np.testing.assert_allclose(profile, expected)
+    np.testing.assert_allclose(heights, (np.arange(NY) + 0.5) * DX)
+
+
+def test_case_parameters_take_the_run_options(synthetic_case: Path) -> None:
+    params = pictures.case_parameters(synthetic_case)
+    assert params["N_Bo"] == 48  # system/runOptions overrides 960
+    assert params["alphaCoh1"] == pytest.approx(0.05)
+    assert params["UbyUmf"] == 5
+    assert params["averageStart"] == pytest.approx(0.15)
+    text = pictures.parameter_text(params)
+    assert "48" in text and "0.05" in text and "5" in text
+
+
+def test_mean_voidage_without_bedstatistics_averages_written_times(
+    synthetic_case: Path,
+) -> None:
+    data = pictures.load_case(synthetic_case)
+    mean, source = pictures.mean_voidage(data)
+    # averageStart 0.15: the times 0.2 and 0.3
+    expected = 1.0 - 0.5 * (alpha_at(0.2) + alpha_at(0.3))
+    np.testing.assert_allclose(mean, expected)
+    assert "mean over 2 written times" in source
+
+
+def test_mean_voidage_prefers_bedstatistics(synthetic_case: Path) -> None:
+    field = np.linspace(0.4, 1.0, NX * NY)
+    write_scalar(synthetic_case / "0.3" / "bedStatistics:voidageMean", field)
+    data = pictures.load_case(synthetic_case)
+    mean, source = pictures.mean_voidage(data)
+    np.testing.assert_allclose(mean, field)
+    assert "bedStatistics" in source and "0.15 to 0.3" in source
+
+
+def test_pressure_norm_is_centred_at_zero() -> None:
+    norm = pictures.pressure_norm(np.array([-2.0, 0.0, 100.0]))
+    assert norm(0.0) == pytest.approx(0.5)
+    assert norm(-2.0) == pytest.approx(0.0)
+    assert norm(100.0) == pytest.approx(1.0)
+    # no tensile cell: still a diverging norm with 0 in the middle
+    norm = pictures.pressure_norm(np.array([1.0, 5.0]))
+    assert norm.vmin < 0 < norm.vmax and norm(0.0) == pytest.approx(0.5)
+
+
+def test_f_rtau_from_fields_when_no_function_object_output(
+    synthetic_case: Path,
+) -> None:
+    data = pictures.load_case(synthetic_case)
+    values, _ = pictures._field_samples(data, "Rtau.particles")
+    cdf = pictures._empirical_cdf(values)
+    f = pictures.f_rtau(data, cdf)
+    # the cells with alpha > 0.3 (R_tau 0.1) over the two sampled times
+    dense = np.concatenate([alpha_at(t) > 0.3 for t in (0.2, 0.3)])
+    assert f == pytest.approx(dense.mean())
+
+
+def test_f_rtau_prefers_f_dat(synthetic_case: Path) -> None:
+    out = synthetic_case / "postProcessing" / "shearYieldRatio" / "0"
+    out.mkdir(parents=True)
+    (out / "F.dat").write_text(
+        "# time F_Rtau_lt_1 nSamples\n0.2 0.5 10\n0.3 0.625 20\n"
+    )
+    (out / "RtauCDF.dat").write_text(
+        "# Rtau_upper count CDF\n0.01 1 0.1\n1 5 0.6\n100 4 1\ninf 0 1\n"
+    )
+    data = pictures.load_case(synthetic_case)
+    rtau = pictures._cdf_from_table("RtauCDF.dat", data)
+    assert rtau is not None and np.isfinite(rtau[0]).all() and len(rtau[0]) == 3
+    assert pictures.f_rtau(data, rtau) == pytest.approx(0.625)
+
+
+def test_make_pictures_writes_every_png(synthetic_case: Path) -> None:
+    written = pictures.make_pictures(synthetic_case)
+    assert sorted(p.name for p in written) == sorted(PNGS)
+    for path in written:
+        assert path.parent == synthetic_case / "pictures"
+        _assert_picture(path, min_bytes=8_000)
+    # the tall bed gives tall map pictures
+    width, height = _png_size(synthetic_case / "pictures" / "voidage.png")
+    assert height > width
+
+
+def test_centres_from_polymesh_match_writecellcentres(
+    foam: Runner, tmp_path: Path
+) -> None:
+    case = tmp_path / "mesh"
+    (case / "system").mkdir(parents=True)
+    (case / "constant").mkdir()
+    for name in ("controlDict", "fvSchemes", "fvSolution"):
+        (case / "system" / name).write_text(
+            (TUTORIAL / "system" / name).read_text()
+            if name != "controlDict"
+            else _header("dictionary", name)
+            + "application none;\nstartTime 0;\nendTime 1;\ndeltaT 1;\n"
+            + "writeControl timeStep;\nwriteInterval 1;\n"
+        )
+    (case / "system" / "blockMeshDict").write_text(
+        _header("dictionary", "blockMeshDict")
+        + "vertices ((0 0 0) (0.02 0 0) (0.02 0.05 0) (0 0.05 0)"
+        + " (0 0 0.003) (0.02 0 0.003) (0.02 0.05 0.003) (0 0.05 0.003));\n"
+        + "blocks (hex (0 1 2 3 4 5 6 7) (4 10 1) simpleGrading (1 2 1));\n"
+        + "boundary (walls { type wall; faces ((0 4 7 3) (2 6 5 1)); });\n"
+    )
+    foam(["blockMesh"], cwd=case, log="log.blockMesh")
+    computed = pictures._polymesh_centres(case)
+    (case / "0").mkdir()
+    foam(["postProcess", "-func", "writeCellCentres", "-time", "0"], cwd=case)
+    written = pictures.cell_centres(case)
+    assert written.shape == (40, 3)
+    np.testing.assert_allclose(computed, written, rtol=1e-5, atol=1e-9)
+    # graded in y: not uniform rows, but still a structured grid
+    assert pictures.make_grid(computed).shape == (10, 4)
+
+
+def test_cli_pictures(
+    synthetic_case: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "out"
+    assert cli.main(["pictures", str(synthetic_case), "--out", str(out)]) == 0
+    printed = capsys.readouterr().out.split()
+    assert sorted(Path(p).name for p in printed) == sorted(PNGS)
+    assert all(Path(p).parent == out for p in printed)
+    assert cli.main(["pictures", str(tmp_path / "nothing")]) == 2
+    assert "not an OpenFOAM case" in capsys.readouterr().err
+
+
+def test_summary_lists_pictures_and_paraview(synthetic_case: Path) -> None:
+    pictures.make_pictures(synthetic_case)
+    (synthetic_case / "bed.foam").touch()
+    lines = dict(summary_lines(synthetic_case))
+    assert "voidage.png" in lines["pictures"]
+    assert lines["ParaView"].endswith("bed.foam")
+
+
+# ---------------------------------------------------------------------------
+# The main job
+
+
+def _tree(directory: Path) -> dict[str, float]:
+    return {
+        os.fspath(p.relative_to(directory)): p.stat().st_mtime
+        for p in directory.rglob("*")
+    }
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["-bogus"], "unknown option -bogus"),
+        (["-endTime"], "-endTime needs a value"),
+        (["-endTime", "soon"], "-endTime needs a positive number"),
+        (["-endTime", "0.1", "-averageStart", "0.2"], "-averageStart must be"),
+    ],
+)
+def test_main_job_rejects_bad_options(args: list[str], message: str) -> None:
+    proc = subprocess.run(
+        [str(TOP / "Allrun"), *args], capture_output=True, text=True, timeout=60
+    )
+    assert proc.returncode == 1
+    assert message in proc.stderr
+    assert "Usage: Allrun" in proc.stderr
+
+
+@pytest.mark.slow
+def test_main_job(tmp_path: Path) -> None:
+    run_dir = tmp_path / "run"
+    before = _tree(TUTORIAL)
+    start = time.monotonic()
+    proc = subprocess.run(
+        [
+            str(TOP / "Allrun"),
+            "-endTime",
+            "0.02",
+            "-averageStart",
+            "0.005",
+            "-runDir",
+            str(run_dir),
+        ],
+        env=FOAM_ENV,
+        capture_output=True,
+        text=True,
+        timeout=1800,
+        stdin=subprocess.DEVNULL,
+    )
+    elapsed = time.monotonic() - start
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    out = proc.stdout
+    case = run_dir / "liBed2D"
+
+    # The run reached the end time in its own copy of the tutorial
+    assert (case / "0.02" / "alpha.particles").is_file()
+    assert (case / "0.02" / "ps.particles").is_file()
+    assert "End" in (case / "log.cohesiveTwoPhaseEulerFoam").read_text()
+    assert (run_dir / "common" / "RunFunctions").is_file()
+    assert _tree(TUTORIAL) == before, "the checked-in tutorial was modified"
+
+    # ParaView
+    vtk = list((case / "VTK").rglob("*.vt*"))
+    assert len(vtk) >= 2, vtk  # several times
+    assert (case / "liBed2D.foam").is_file()
+
+    # Pictures
+    for name in PNGS:
+        _assert_picture(case / "pictures" / name)
+
+    # Progress (plain lines when not a terminal) and the summary
+    assert "t = 0.02 / 0.02 s (100 %)" in out
+    labels = (
+        "regime",
+        "F(R_tau < 1)",
+        "bed eps_s",
+        "emulsion eps_s",
+        "mean solids speed [m/s]",
+        "mean granular temperature [m2/s2]",
+        "wall time",
+        "pictures",
+        "ParaView",
+    )
+    summary = {
+        line.split("  ", 1)[0].strip(): line.split("  ", 1)[1].strip()
+        for line in out.splitlines()
+        if "  " in line and not line.startswith(" ")
+    }
+    for label in labels:
+        assert label in summary, (label, out[-2000:])
+        assert not summary[label].startswith("n/a"), (label, summary[label])
+    regime = summary["regime"].split()[0]
+    assert regime in (
+        "bubbling",
+        "bubblingClustering",
+        "bubblelessExpansion",
+        "stationary",
+    )
+    assert 0.0 <= float(summary["F(R_tau < 1)"]) <= 1.0
+    assert 0.3 < float(summary["bed eps_s"]) < 0.65
+    wall = float(summary["wall time"].split()[0])
+    assert 0 < wall < elapsed
+    assert str(case / "pictures") in summary["pictures"]
+
+    # The same summary as the command
+    assert format_summary(summary_lines(case, 0.005)).splitlines()[1] in out
