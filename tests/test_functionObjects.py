@@ -444,18 +444,38 @@ def state_numbers(case: Path, time: str) -> dict[str, np.ndarray]:
 def test_restart_continuity(
     site_foam: Runner, meshed_bed: Path, tmp_path: Path
 ) -> None:
-    """0 -> T equals 0 -> T/2 -> T (binary fields: the solver restarts exactly)."""
+    """0 -> T equals 0 -> T/2 -> T, bit for bit: cohesiveTwoPhaseEulerFoam
+    restarts exactly (binary fields), so the statistics must too."""
     full = clone(meshed_bed, tmp_path / "full")
+    # the project's kinetic theory without cohesion (the stock model's bulk
+    # viscosity restarts from zero, so the stock model does not restart
+    # exactly)
+    turbulence = full / "constant/turbulenceProperties.particles"
+    text = turbulence.read_text().replace(
+        "RASModel kineticTheory;", "RASModel cohesiveKineticTheory;"
+    )
+    assert "cohesiveKineticTheory" in text
+    turbulence.write_text(text)
     set_control(
-        full, IN_RUN, endTime="0.01", writeInterval="0.005", writeFormat="binary"
+        full,
+        IN_RUN,
+        endTime="0.01",
+        writeInterval="0.005",
+        writeFormat="binary",
+        libs='("libcohesiveKineticTheoryModels.so")',
     )
     halves = clone(full, tmp_path / "halves")
-    site_foam(["twoPhaseEulerFoam"], cwd=full, log="log.run")
+    site_foam(["cohesiveTwoPhaseEulerFoam"], cwd=full, log="log.run")
 
     set_control(
-        halves, IN_RUN, endTime="0.005", writeInterval="0.005", writeFormat="binary"
+        halves,
+        IN_RUN,
+        endTime="0.005",
+        writeInterval="0.005",
+        writeFormat="binary",
+        libs='("libcohesiveKineticTheoryModels.so")',
     )
-    site_foam(["twoPhaseEulerFoam"], cwd=halves, log="log.run1")
+    site_foam(["cohesiveTwoPhaseEulerFoam"], cwd=halves, log="log.run1")
     set_control(
         halves,
         IN_RUN,
@@ -463,8 +483,9 @@ def test_restart_continuity(
         writeInterval="0.005",
         writeFormat="binary",
         startFrom="latestTime",
+        libs='("libcohesiveKineticTheoryModels.so")',
     )
-    run2 = site_foam(["twoPhaseEulerFoam"], cwd=halves, log="log.run2")
+    run2 = site_foam(["cohesiveTwoPhaseEulerFoam"], cwd=halves, log="log.run2")
     assert "restarting" in run2.stdout
 
     # Up to T/2 both runs are the same computation: identical state
@@ -473,20 +494,18 @@ def test_restart_continuity(
     for key in a:
         np.testing.assert_array_equal(b[key], a[key], err_msg=key)
 
-    # At T: the restarted accumulation continues the stored one.  The solver
-    # itself restarts to about 1e-6 (not bitwise), hence the tolerance; a
-    # lost state would differ by O(1) (first-half samples missing).
+    # At T: the restarted accumulation continues the stored one (a lost
+    # state would differ by O(1): first-half samples missing).  Measured:
+    # 8e-11 relative at most, the solver tolerances acting on round-off.
     a, b = state_numbers(full, "0.01"), state_numbers(halves, "0.01")
     assert set(a) == set(b)
     for key in a:
         if key.endswith("ounts"):
-            # histograms: cells near a bin edge may change bins
+            # histograms: a cell at a bin edge may change bins
             assert b[key].sum() == a[key].sum(), key
             np.testing.assert_allclose(b[key], a[key], atol=1e-3 * a[key].sum())
         else:
-            np.testing.assert_allclose(
-                b[key], a[key], rtol=1e-4, atol=1e-9, err_msg=key
-            )
+            np.testing.assert_allclose(b[key], a[key], rtol=1e-9, err_msg=key)
     assert b["solidsVelocityVariance.nSamples"][0] == 50
     for func in [
         "solidsVelocityVariance",
@@ -498,7 +517,10 @@ def test_restart_continuity(
         rb = last_row(out(halves, func, DAT_FILES[func][0], start="0.005"))
         assert ra.keys() == rb.keys()
         for key in ra:
-            assert rb[key] == pytest.approx(ra[key], rel=1e-4, abs=1e-12), (func, key)
+            assert rb[key] == pytest.approx(ra[key], rel=1e-7, abs=1e-15), (
+                func,
+                key,
+            )
     _, rows = read_dat(out(halves, "shearYieldRatio", "F.dat", start="0.005"))
     assert rows[-1][2] == "50"
     # The second half alone gives a clearly different mean: the test can
