@@ -49,6 +49,7 @@ def stock_case(foam: Runner, dst: Path, steps: int, write_every: int) -> Path:
 def make_cohesive(foam: Runner, case: Path, coeffs: str) -> None:
     set_entry(foam, case, TURB, "RAS/RASModel", "cohesiveKineticTheory")
     add_entry(foam, case, TURB, "RAS/kineticTheoryCoeffs/cohesionModel", "Gu")
+    add_entry(foam, case, TURB, "RAS/kineticTheoryCoeffs/writeDiagnostics", "on")
     add_entry(foam, case, TURB, "RAS/kineticTheoryCoeffs/GuCoeffs", coeffs)
     add_entry(
         foam,
