@@ -104,7 +104,7 @@ def boundary(case: Path) -> dict[str, dict[str, object]]:
 
 
 def assert_solver_finished(case: Path, end_time: str) -> None:
-    log = (case / "log.twoPhaseEulerFoam").read_text()
+    log = (case / "log.cohesiveTwoPhaseEulerFoam").read_text()
     assert re.search(r"^End$", log, re.MULTILINE), log[-3000:]
     assert "nan" not in log.lower()
     assert math.isclose(time_dirs(case)[-1], float(end_time), rel_tol=1e-9)
@@ -184,10 +184,10 @@ def test_liBed2D(foam: Runner, tutorials: Path) -> None:
     )
     assert mu == pytest.approx(MU_G)
 
-    # the cohesion entries are in place for cohesiveKineticTheory
+    # the cohesive kinetic theory with the reference point's parameters
     coeffs = "RAS/kineticTheoryCoeffs"
     tp = "constant/turbulenceProperties.particles"
-    assert entry(foam, case, tp, "RAS/RASModel") == "kineticTheory"
+    assert entry(foam, case, tp, "RAS/RASModel") == "cohesiveKineticTheory"
     assert entry(foam, case, tp, f"{coeffs}/cohesionModel") == "Gu"
     assert float(entry(foam, case, tp, f"{coeffs}/GuCoeffs/N_Bo")) == 960
     assert float(entry(foam, case, tp, f"{coeffs}/GuCoeffs/alphaCoh1")) == 5e-2
@@ -261,7 +261,7 @@ def test_liBedPseudo2D(foam: Runner, tutorials: Path) -> None:
     assert "Selecting decompositionMethod metis" in decompose
     for rank in (0, 1):
         assert (case / f"processor{rank}/constant/polyMesh").is_dir()
-    log = (case / "log.twoPhaseEulerFoam").read_text()
+    log = (case / "log.cohesiveTwoPhaseEulerFoam").read_text()
     assert re.search(r"^nProcs\s*:\s*2$", log, re.MULTILINE)
 
     nx = int(entry(foam, case, "system/meshParameters", "nx"))
