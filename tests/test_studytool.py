@@ -563,7 +563,7 @@ def test_interrupt_and_resume(tmp_path: Path) -> None:
     proc = subprocess.Popen(
         [str(COHESIVEFOAM), *args],
         cwd=tmp_path,
-        env=fake_env(0.06),
+        env=fake_env(0.15),  # slow enough to be caught mid-sweep on an idle machine
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
