@@ -60,6 +60,7 @@ Description
 #include "fvOptions.H"
 #include "fixedValueFvsPatchFields.H"
 #include "divergenceGuard.H"
+#include "carriedState.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

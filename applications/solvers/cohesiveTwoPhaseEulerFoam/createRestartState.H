@@ -33,57 +33,27 @@ if (implicitPhasePressure)
 // so he(T) of a written T differs at the inversion's tolerance), the
 // densities (updated incrementally by pEqn, so not equal to psi*p) and dpdt
 // (the previous step's, used by the energy equations) and the mixture flux
-// phi.  They are written
-// with the fields and read back when present, so that 0 -> T equals
-// 0 -> T/2 -> T.
+// phi.  They are written with the fields and read back when present
+// (carriedState.H), so that 0 -> T equals 0 -> T/2 -> T.
 {
     bool restarted = pPrimeByA.headerOk();
 
-    auto carry = [&](volScalarField& f)
+    restarted = carryField(phase1.thermo().he()) || restarted;
+    restarted = carryField(phase2.thermo().he()) || restarted;
+    restarted = carryField(phase1.thermo().rho()) || restarted;
+    restarted = carryField(phase2.thermo().rho()) || restarted;
+    restarted = carryField(dpdt) || restarted;
+
+    // The mixture flux, which the stock solver rebuilds from the phase
+    // fluxes with alpha2 interpolated rather than as 1 - alpha1 (round-off);
+    // only on a restart, so a fresh start is the stock one
+    if (restarted)
     {
-        typedef volScalarField fieldType;
-        f.writeOpt() = IOobject::AUTO_WRITE;
-
-        IOobject io
-        (
-            f.name(),
-            runTime.timeName(),
-            mesh,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE,
-            false
-        );
-        if (io.typeHeaderOk<fieldType>(true))
-        {
-            Info<< "Reading " << f.name() << " for an exact restart" << endl;
-            f = fieldType(io, mesh);
-            restarted = true;
-        }
-    };
-
-    carry(phase1.thermo().he());
-    carry(phase2.thermo().he());
-    carry(phase1.thermo().rho());
-    carry(phase2.thermo().rho());
-    carry(dpdt);
-    // the mixture flux, rebuilt by the stock solver from the phase fluxes
-    // with alpha2 interpolated rather than as 1 - alpha1 (round-off)
+        carryField(phi);
+    }
+    else
     {
         phi.writeOpt() = IOobject::AUTO_WRITE;
-        IOobject io
-        (
-            phi.name(),
-            runTime.timeName(),
-            mesh,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE,
-            false
-        );
-        if (restarted && io.typeHeaderOk<surfaceScalarField>(true))
-        {
-            Info<< "Reading " << phi.name() << " for an exact restart" << endl;
-            phi = surfaceScalarField(io, mesh);
-        }
     }
 
     // A field's old-time level is made when it is first asked for, as a copy

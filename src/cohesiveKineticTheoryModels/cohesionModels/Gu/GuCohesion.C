@@ -154,7 +154,13 @@ Foam::kineticTheoryModels::cohesionModels::Gu::jamFactor
         return pos(alphaC_ - alpha);
     }
 
-    return pos0(alpha + GREAT);
+    // unlimited: a field of ones
+    return volScalarField::New
+    (
+        "jamFactor",
+        alpha.mesh(),
+        dimensionedScalar("one", dimless, 1.0)
+    );
 }
 
 

@@ -1,0 +1,49 @@
+/*---------------------------------------------------------------------------*\
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+-------------------------------------------------------------------------------
+Description
+    carryField(f): make a field that the solver carries from one time step to
+    the next part of the written state, and read it back when the start time
+    has it.  Returns true when it was read (a restart).
+\*---------------------------------------------------------------------------*/
+
+#ifndef carriedState_H
+#define carriedState_H
+
+#include "fvMesh.H"
+#include "Time.H"
+
+namespace Foam
+{
+
+template<class FieldType>
+bool carryField(FieldType& f)
+{
+    f.writeOpt() = IOobject::AUTO_WRITE;
+
+    const fvMesh& mesh = f.mesh();
+    IOobject io
+    (
+        f.name(),
+        mesh.time().timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+
+    if (!io.typeHeaderOk<FieldType>(true))
+    {
+        return false;
+    }
+
+    Info<< "Reading " << f.name() << " for an exact restart" << endl;
+    f = FieldType(io, mesh);
+    return true;
+}
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
