@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 from foamlib import FoamFile
 
-from conftest import STOCK_TUTORIALS, Runner, copy_case
+from conftest import STOCK_TUTORIALS, TOP, Runner, copy_case
 
 TURB = "constant/turbulenceProperties.particles"
 DT = 2e-4  # the stock case's fixed time step
@@ -99,73 +99,143 @@ def test_same_as_stock_without_cohesion(foam: Runner, tmp_path: Path) -> None:
 GU = "{ N_Bo 960; alphaCoh1 5e-2; }"
 
 
+LIBED2D = TOP / "tutorials/cohesiveFluidisedBed/liBed2D"
+
+
+def reference_bed(foam: Runner, dst: Path, steps: int, dt: float) -> Path:
+    """The liBed2D tutorial (Gu, N_Bo and alpha_coh,1 of its
+    constant/cohesionParameters) on the preview mesh, fixed time step,
+    written at the end only, solvers converged to round-off."""
+    case = copy_case(LIBED2D, dst)
+    (case / "system/runOptions").write_text("resolution preview;\n")
+    shutil.copytree(case / "0.orig", case / "0")
+    foam(["blockMesh"], cwd=case, log="log.blockMesh")
+    foam(["setFields"], cwd=case, log="log.setFields")
+    control = "system/controlDict"
+    for name, value in (
+        ("adjustTimeStep", "no"),
+        ("deltaT", f"{dt:g}"),
+        ("endTime", f"{steps * dt:.6g}"),
+        ("writeControl", "timeStep"),
+        ("writeInterval", str(steps)),
+        ("writePrecision", "17"),
+        ("timePrecision", "12"),
+        ("functions", "{}"),
+    ):
+        set_entry(foam, case, control, name, value)
+    tighten_solvers(case)
+    return case
+
+
+def decompose_metis(foam: Runner, case: Path) -> None:
+    (case / "system/decomposeParDict").write_text(
+        "FoamFile { version 2.0; format ascii; class dictionary;"
+        " object decomposeParDict; }\nnumberOfSubdomains 2;\nmethod metis;\n"
+    )
+    log = foam(["decomposePar"], cwd=case, log="log.decomposePar").stdout
+    assert "Selecting decompositionMethod metis" in log
+
+
+def run_parallel(foam: Runner, case: Path, solver: str) -> None:
+    foam([*mpirun(2), solver, "-parallel"], cwd=case, log="log.parallel")
+    foam(["reconstructPar", "-latestTime"], cwd=case, log="log.reconstructPar")
+
+
+PARALLEL_STEPS, PARALLEL_DT = 20, 2e-5
+
+
 @pytest.fixture(scope="module")
 def serial_and_parallel(
     foam: Runner, tmp_path_factory: pytest.TempPathFactory
 ) -> tuple[Path, Path]:
-    """20 cohesive steps serial and on 2 METIS ranks, solvers converged to
-    round-off."""
+    """20 cohesive steps of the reference bed, serial and on 2 METIS ranks."""
     root = tmp_path_factory.mktemp("parallel")
-    serial = stock_case(foam, root / "serial", 20, 20)
-    make_cohesive(foam, serial, GU)
-    tighten_solvers(serial)
+    serial = reference_bed(foam, root / "serial", PARALLEL_STEPS, PARALLEL_DT)
     parallel = copy_case(serial, root / "parallel")
-    (parallel / "system/decomposeParDict").write_text(
-        "FoamFile { version 2.0; format ascii; class dictionary;"
-        " object decomposeParDict; }\nnumberOfSubdomains 2;\nmethod metis;\n"
-    )
     foam(["cohesiveTwoPhaseEulerFoam"], cwd=serial, log="log.serial")
-    log = foam(["decomposePar"], cwd=parallel, log="log.decomposePar").stdout
-    assert "Selecting decompositionMethod metis" in log
-    foam(
-        [*mpirun(2), "cohesiveTwoPhaseEulerFoam", "-parallel"],
-        cwd=parallel,
-        log="log.parallel",
-    )
-    foam(["reconstructPar", "-latestTime"], cwd=parallel, log="log.reconstructPar")
+    decompose_metis(foam, parallel)
+    run_parallel(foam, parallel, "cohesiveTwoPhaseEulerFoam")
     return serial, parallel
-
-
-PARALLEL_FIELDS = ("alpha.particles", "U.particles", "U.air")
 
 
 @pytest.mark.parallel
 def test_serial_and_metis_parallel_agree(
-    serial_and_parallel: tuple[Path, Path],
+    foam: Runner, serial_and_parallel: tuple[Path, Path]
 ) -> None:
+    """alpha and U to a relative 1e-8 after 20 steps.  The particle velocity
+    is compared where the kinetic theory models the particles
+    (alpha.particles >= its residualAlpha): below that it is the velocity of
+    a phase that is not there, set by the drag alone; the particle momentum
+    alpha U is compared everywhere."""
     serial, parallel = serial_and_parallel
-    t = "0.004"
-    for name in PARALLEL_FIELDS:
-        diff = rel_diff(field(serial, t, name), field(parallel, t, name))
+    t = f"{PARALLEL_STEPS * PARALLEL_DT:.6g}"
+    turb = "constant/turbulenceProperties.particles"
+    residual = float(
+        foam(
+            ["foamDictionary", "-entry", "RAS/kineticTheoryCoeffs/residualAlpha"]
+            + ["-value", serial / turb]
+        ).stdout
+    )
+    alpha_s = field(serial, t, "alpha.particles")
+    alpha_p = field(parallel, t, "alpha.particles")
+    u_s = field(serial, t, "U.particles")
+    u_p = field(parallel, t, "U.particles")
+    present = alpha_s >= residual
+    diffs = {
+        "alpha.particles": rel_diff(alpha_s, alpha_p),
+        "U.air": rel_diff(field(serial, t, "U.air"), field(parallel, t, "U.air")),
+        "U.particles (present)": float(
+            np.max(np.abs(u_s - u_p)[present]) / np.max(np.abs(u_s))
+        ),
+        "alpha U.particles": rel_diff(alpha_s[:, None] * u_s, alpha_p[:, None] * u_p),
+    }
+    for name, diff in diffs.items():
         print(f"serial vs parallel {name}: {diff:.3e}")
-        # measured 8e-8 (alpha) and 4e-6 (U.particles), see the strict xfail
-        # below for the issue's 1e-8
-        assert diff <= (1e-6 if name.startswith("alpha") else 2e-5), name
+        # measured 2.0e-12, 2.5e-10, 4.3e-9 and 4.1e-10
+        assert diff <= 1e-8, name
     # the solids inventory is the same to round-off
-    mesh_v = 0.15 / 30 * 1.0 / 200 * 0.02  # uniform 30 x 200 cells, 0.02 deep
-    vs = np.sum(field(serial, t, "alpha.particles")) * mesh_v
-    vp = np.sum(field(parallel, t, "alpha.particles")) * mesh_v
-    assert abs(vs - vp) <= 1e-10 * vs
-    # and the cohesion was active: tension is present
+    assert abs(alpha_s.sum() - alpha_p.sum()) <= 1e-12 * alpha_s.sum()
+    # the case is not trivial: most of the particle cells are present, and
+    # the cohesion is active
+    assert present.sum() > 0.4 * present.size
     assert (field(serial, t, "pTensile.particles") < 0).any()
 
 
 @pytest.mark.parallel
-@pytest.mark.xfail(
-    strict=True,
-    reason="stock twoPhaseEulerFoam v1912 itself differs serial vs parallel by"
-    " ~1e-4 after one step on this case (measured, with and without cohesion);"
-    " the issue's 1e-8 is not reached",
-)
-def test_serial_and_metis_parallel_agree_to_1e8(
-    serial_and_parallel: tuple[Path, Path],
+def test_consistent_schemes_make_decomposition_invisible(
+    foam: Runner, tmp_path: Path
 ) -> None:
-    serial, parallel = serial_and_parallel
-    for name in PARALLEL_FIELDS:
-        assert (
-            rel_diff(field(serial, "0.004", name), field(parallel, "0.004", name))
-            <= 1e-8
-        ), name
+    """Why the tutorials use the consistent* schemes: on the stock
+    fluidisedBed one step with OpenFOAM's limitedLinear/vanLeer differs by
+    1e-4 (U) between 1 and 2 ranks, because the limiter of a face where the
+    field is flat follows the sign of round-off and the two sides of a
+    processor face disagree; with the consistent schemes it is round-off."""
+    diffs = {}
+    for variant in ("stock", "consistent"):
+        serial = stock_case(foam, tmp_path / variant / "serial", 1, 1)
+        tighten_solvers(serial)
+        if variant == "consistent":
+            schemes = serial / "system/fvSchemes"
+            text = schemes.read_text()
+            for name in ("limitedLinearV", "limitedLinear", "vanLeer"):
+                text = text.replace(
+                    f"Gauss {name}", f"Gauss consistent{name[0].upper()}{name[1:]}"
+                )
+            schemes.write_text(text)
+            assert text.count("Gauss consistent") == 9
+        parallel = copy_case(serial, tmp_path / variant / "parallel")
+        foam(["cohesiveTwoPhaseEulerFoam"], cwd=serial, log="log.serial")
+        decompose_metis(foam, parallel)
+        run_parallel(foam, parallel, "cohesiveTwoPhaseEulerFoam")
+        t = f"{DT:g}"
+        diffs[variant] = max(
+            rel_diff(field(serial, t, name), field(parallel, t, name))
+            for name in ("alpha.particles", "U.particles", "U.air", "Theta.particles")
+        )
+        print(f"{variant} schemes, one step, serial vs parallel: {diffs[variant]:.3e}")
+    # measured 2.4e-3 and 1.2e-10
+    assert diffs["stock"] > 1e-5
+    assert diffs["consistent"] <= 1e-8
 
 
 def test_restart_continues_exactly(foam: Runner, tmp_path: Path) -> None:

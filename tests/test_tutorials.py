@@ -275,13 +275,26 @@ def test_liBedPseudo2D(foam: Runner, tutorials: Path) -> None:
     assert patches["frontAndBack"]["type"] == "wall"
     end = latest_time(case)
     for field, bc in (
-        ("U.particles", "JohnsonJacksonParticleSlip"),
+        ("U.particles", "JohnsonJacksonParticleSlipZeroRef"),
         ("Theta.particles", "JohnsonJacksonParticleTheta"),
     ):
         bf = FoamFieldFile(end / field).boundary_field
         assert bf["frontAndBack"]["type"] == bc
         assert bf["walls"]["type"] == bc
     assert_bed_mass(foam, case, ny)
+
+
+def test_liBed2D_conserves_the_solids(foam: Runner, tutorials: Path) -> None:
+    """0.1 s on the preview mesh: the bed keeps its mass to 1e-6 (measured
+    1.6e-7).  The walls use JohnsonJacksonParticleSlipZeroRef; with v1912's
+    JohnsonJacksonParticleSlip the wall velocity is whatever the heap held
+    (test_kineticTheoryBoundaryConditions.py), and an earlier run of this
+    tutorial lost 0.3 % of the bed per second."""
+    case = tutorials / "liBed2D"
+    allrun(foam, case, "-resolution", "preview", "-endTime", "0.1")
+    assert_solver_finished(case, "0.1")
+    mass0 = solids_mass(foam, case, "0")
+    assert solids_mass(foam, case, "0.1") == pytest.approx(mass0, rel=1e-6)
 
 
 def test_umf_fit() -> None:

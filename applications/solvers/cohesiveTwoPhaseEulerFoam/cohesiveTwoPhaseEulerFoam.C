@@ -49,7 +49,14 @@ Description
     alpha, U, p, p_rgh or Theta, or the p_rgh solver failing to converge on
     maxNonConverged consecutive time steps ends the run with the field,
     cell, position and time, after writing the last good time step (the
-    previous one); the exit status is non-zero.
+    previous one); the exit status is non-zero.  The phase fractions are
+    checked after every alpha solve, the other fields after every pressure
+    corrector and every step.
+
+    Parallel: the solver links libcohesiveInterpolationSchemes, whose
+    consistent* TVD schemes make a decomposed run assemble the serial
+    matrices (OpenFOAM's limiters disagree across a processor face where
+    the field is flat); see src/interpolationSchemes and the README.
 
 \*---------------------------------------------------------------------------*/
 
@@ -144,6 +151,7 @@ int main(int argc, char *argv[])
                 #include "pU/DDtU.H"
                 #include "limitPhasePressureU.H"
             }
+            guard.checkFinite();
 
             if (pimple.turbCorr())
             {

@@ -236,6 +236,50 @@ void Foam::divergenceGuard::checkPhaseFractions()
 }
 
 
+void Foam::divergenceGuard::checkFinite()
+{
+    if (!active_)
+    {
+        return;
+    }
+
+    // Non-finite values in the primary fields.  Called after every pressure
+    // corrector too: the phase fractions are clipped to [0, 1] after their
+    // solution (max(NaN, 0) is 0), so a NaN from the pressure equation shows
+    // in p and U first, and PIMPLE's next convergence check would otherwise
+    // fail on reading 'nan' back from the solver performance
+    wordList scalars{"p", "p_rgh"};
+    wordList vectors;
+    for (const phaseModel* phasePtr : {&fluid_.phase1(), &fluid_.phase2()})
+    {
+        scalars.append(IOobject::groupName("alpha", phasePtr->name()));
+        scalars.append(IOobject::groupName("Theta", phasePtr->name()));
+        vectors.append(IOobject::groupName("U", phasePtr->name()));
+    }
+
+    for (const word& name : scalars)
+    {
+        const auto* fPtr = mesh_.findObject<volScalarField>(name);
+        if (!fPtr) continue;
+        const label celli = firstNonFinite(fPtr->primitiveField());
+        if (returnReduce(celli >= 0, orOp<bool>()))
+        {
+            fail(name, celli, "is not finite (NaN or Inf)");
+        }
+    }
+    for (const word& name : vectors)
+    {
+        const auto* fPtr = mesh_.findObject<volVectorField>(name);
+        if (!fPtr) continue;
+        const label celli = firstNonFinite(fPtr->primitiveField());
+        if (returnReduce(celli >= 0, orOp<bool>()))
+        {
+            fail(name, celli, "is not finite (NaN or Inf)");
+        }
+    }
+}
+
+
 void Foam::divergenceGuard::check()
 {
     read();
@@ -244,39 +288,7 @@ void Foam::divergenceGuard::check()
         return;
     }
 
-    // Non-finite values in the primary fields
-    {
-        wordList scalars{"p", "p_rgh"};
-        wordList vectors;
-        for (const phaseModel* phasePtr : {&fluid_.phase1(), &fluid_.phase2()})
-        {
-            scalars.append(IOobject::groupName("alpha", phasePtr->name()));
-            scalars.append(IOobject::groupName("Theta", phasePtr->name()));
-            vectors.append(IOobject::groupName("U", phasePtr->name()));
-        }
-
-        for (const word& name : scalars)
-        {
-            const auto* fPtr = mesh_.findObject<volScalarField>(name);
-            if (!fPtr) continue;
-            const label celli = firstNonFinite(fPtr->primitiveField());
-            if (returnReduce(celli >= 0, orOp<bool>()))
-            {
-                fail(name, celli, "is not finite (NaN or Inf)");
-            }
-        }
-        for (const word& name : vectors)
-        {
-            const auto* fPtr = mesh_.findObject<volVectorField>(name);
-            if (!fPtr) continue;
-            const label celli = firstNonFinite(fPtr->primitiveField());
-            if (returnReduce(celli >= 0, orOp<bool>()))
-            {
-                fail(name, celli, "is not finite (NaN or Inf)");
-            }
-        }
-    }
-
+    checkFinite();
     checkPhaseFractions();
 
     // The pressure solver converging (p_rgh: the equation that fails

@@ -106,6 +106,10 @@ public:
 
     // Member Functions
 
+        //- Stop if p, p_rgh, an alpha, a Theta or a U is not finite (after
+        //  each pressure corrector and each time step)
+        void checkFinite();
+
         //- Check the phase fractions (after each alpha solve, before the
         //  drag and momentum of a broken alpha raise a floating-point trap)
         void checkPhaseFractions();

@@ -1,0 +1,135 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | cohesiveFoam: cohesive-powder fluidization
+   \\    /   O peration     |
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of cohesiveFoam, an extension of OpenFOAM.
+    Distributed under the GNU General Public License v3 or later.
+
+Class
+    Foam::NVDTVDflatConsistent
+
+Description
+    Gradient-ratio function r of the TVD limiters (Sweby 1984) that gives the
+    same limiter on both sides of every face, serial or parallel, where the
+    field is flat across the face.
+
+    The ratio of the upwind-cell gradient to the face gradient,
+
+        r = 2 (d & grad(phi)_C)/(phi_N - phi_P) - 1,
+
+    is undefined where the field is flat across the face
+    (phi_N - phi_P = 0).  OpenFOAM's NVDTVD returns +-1999 there, with the
+    sign of the upwind gradient, which in a uniform region (the initial
+    temperature of a bed, a zero granular temperature) is round-off of a
+    Gauss sum whose sign depends on the order of the faces.  The two sides
+    of a processor face then see opposite signs (the face's d and the face
+    difference change sign, 0 does not), so one side takes the central
+    weight and the other the upwind one, and every implicit convection
+    matrix (fvm::div) is assembled differently in serial and in parallel.
+    On twoPhaseEulerFoam's fluidisedBed this moves the granular temperature
+    by 3e-2 (relative) after one step between 1 and 2 ranks, against 5e-8
+    with upwind.
+
+    Here a face difference below a round-off threshold,
+
+        |phi_N - phi_P| <= flatTol*max(|phi_P|, |phi_N|),   flatTol = 1e-10,
+
+    counts as flat and gives r = 1, the smooth-field value (central weight
+    for every TVD limiter).  Elsewhere r is NVDTVD's.  The interpolated face
+    value is unaffected (on a flat face every weight gives the same value);
+    only the implicit weights of flat faces change, and they become
+    independent of round-off.
+
+SourceFiles
+    consistentLimitedSchemes.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef NVDTVDflatConsistent_H
+#define NVDTVDflatConsistent_H
+
+#include "NVDTVD.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                    Class NVDTVDflatConsistent Declaration
+\*---------------------------------------------------------------------------*/
+
+class NVDTVDflatConsistent
+:
+    public NVDTVD
+{
+public:
+
+    //- Relative face difference below which a face counts as flat: far
+    //  above the round-off of a difference (1e-16) and of a Gauss
+    //  gradient, far below any difference a solution resolves
+    static constexpr scalar flatTol = 1e-10;
+
+    NVDTVDflatConsistent()
+    {}
+
+
+    //- True where the field is flat across the face
+    static bool flat(const scalar phiP, const scalar phiN)
+    {
+        return mag(phiN - phiP) <= flatTol*max(mag(phiP), mag(phiN));
+    }
+
+    scalar r
+    (
+        const scalar faceFlux,
+        const scalar phiP,
+        const scalar phiN,
+        const vector& gradcP,
+        const vector& gradcN,
+        const vector& d
+    ) const
+    {
+        if (flat(phiP, phiN))
+        {
+            return 1;
+        }
+
+        return NVDTVD::r(faceFlux, phiP, phiN, gradcP, gradcN, d);
+    }
+
+    scalar phict
+    (
+        const scalar faceFlux,
+        const scalar phiP,
+        const scalar phiN,
+        const vector& gradcP,
+        const vector& gradcN,
+        const vector& d
+    ) const
+    {
+        // phict = 1 - 0.5 (phiN - phiP)/(d & gradc): its smooth-field value
+        // (r = 1 means d & gradc = phiN - phiP) is 1/2
+        if (flat(phiP, phiN))
+        {
+            return 0.5;
+        }
+
+        return NVDTVD::phict(faceFlux, phiP, phiN, gradcP, gradcN, d);
+    }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
