@@ -44,7 +44,12 @@ LAMBERTW_REFERENCE = TOP / "tests" / "lambertW" / "reference.dat"
 
 COHESIVE_SOLVER = "cohesiveTwoPhaseEulerFoam"
 STOCK_SOLVER = "twoPhaseEulerFoam"
-COHESIVE_LIBS = '("libcohesiveKineticTheoryModels.so" "libcohesiveFunctionObjects.so")'
+# Every variant loads them, the stock one too: the reference bed's walls
+# (JohnsonJacksonParticleSlipZeroRef) and schemes (consistent*) are ours
+COHESIVE_LIBS = (
+    '("libcohesiveKineticTheoryModels.so" "libcohesiveInterpolationSchemes.so"'
+    ' "libcohesiveFunctionObjects.so")'
+)
 
 FIXED_DELTA_T = 1e-4
 WARMUP_STEPS = 5
@@ -279,13 +284,11 @@ def _write_fixed_step_control(
     case: Path,
     application: str,
     end_time: float,
-    libs: bool,
     statistics_on: bool,
     write_interval: int = 100_000_000,
 ) -> None:
     """system/controlDict of the fixed-step runs, from the latest time."""
     functions = '    #include "cohesiveStatistics"\n' if statistics_on else ""
-    libs_line = f"libs            {COHESIVE_LIBS};\n" if libs else ""
     text = f"""FoamFile
 {{
     version     2.0;
@@ -297,7 +300,8 @@ def _write_fixed_step_control(
 // bench/run: fixed time step, no writes, functions only where measured
 
 application     {application};
-{libs_line}startFrom       latestTime;
+libs            {COHESIVE_LIBS};
+startFrom       latestTime;
 startTime       0;
 stopAt          endTime;
 endTime         {end_time:.10g};
@@ -350,7 +354,6 @@ def _prepare_fixed_step_case(
         case,
         COHESIVE_SOLVER,
         start,
-        libs=True,
         statistics_on=False,
         write_interval=WARMUP_STEPS,
     )
@@ -366,10 +369,6 @@ class Variant:
     ras_model: str
     cohesion: str
     statistics_on: bool
-
-    @property
-    def libs(self) -> bool:
-        return self.application != STOCK_SOLVER
 
 
 STEP_VARIANTS = (
@@ -387,9 +386,7 @@ def _variant_case(prepared: Path, dst: Path, variant: Variant, end_time: float) 
         shutil.rmtree(dst)
     shutil.copytree(prepared, dst, ignore=shutil.ignore_patterns("log.*"))
     _set_model(dst, variant.ras_model, variant.cohesion)
-    _write_fixed_step_control(
-        dst, variant.application, end_time, variant.libs, variant.statistics_on
-    )
+    _write_fixed_step_control(dst, variant.application, end_time, variant.statistics_on)
     return dst
 
 

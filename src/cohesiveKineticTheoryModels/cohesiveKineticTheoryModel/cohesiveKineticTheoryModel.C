@@ -264,13 +264,16 @@ void Foam::RASModels::cohesiveKineticTheoryModel::updateViscosities
     nut_ = viscosityModel_->nu(alpha, Theta_, gs0_, rho, da, e_);
     lambda_ = bulkViscosity(alpha, da);
 
-    // Kinetic-collisional dynamic viscosity, kept for the diagnostics
+    // Kinetic-collisional viscosity, kept for the diagnostics and for the
+    // heat transport (mut)
+    const volScalarField nuKT("nuKT", nut_);
     const volScalarField muKT("muKT", rho*nut_);
 
     // Shear rate sqrt(2 S:S), S = dev(D)
     gammaDot_ = sqrt(2.0*magSqr(dev(D)));
 
     volScalarField muCoh("muCoh", 0*muKT);
+    nuCoh_ = dimensionedScalar(dimViscosity, Zero);
     if (cohesionModel_->active())
     {
         const volScalarField tauY(cohesionModel_->tauYield(alpha, sigmaC_));
@@ -309,6 +312,11 @@ void Foam::RASModels::cohesiveKineticTheoryModel::updateViscosities
 
     // Limit viscosity and add frictional viscosity
     nut_.min(maxNut_);
+    if (cohesionModel_->active())
+    {
+        // What of mu_coh survived the limit (exactly 0 where mu_coh is 0)
+        nuCoh_ = nut_ - min(nuKT, maxNut_);
+    }
     nuFric_ = min(nuFric_, maxNut_ - nut_);
     nut_ += nuFric_;
 
@@ -434,6 +442,8 @@ Foam::RASModels::cohesiveKineticTheoryModel::cohesiveKineticTheoryModel
         phaseField("kappa", dimensionSet(1, -1, -1, 0, 0), IOobject::NO_WRITE)
     ),
     nuFric_(phaseField("nuFric", dimViscosity, IOobject::AUTO_WRITE)),
+    // the heat transport of the first step after a restart needs it (mut)
+    nuCoh_(phaseField("nuCoh", dimViscosity, IOobject::AUTO_WRITE, true)),
     sigmaC_(phaseField("sigmaC", dimPressure, IOobject::NO_WRITE)),
 
     ps_(phaseField("ps", dimPressure, IOobject::NO_WRITE)),
@@ -517,6 +527,23 @@ bool Foam::RASModels::cohesiveKineticTheoryModel::read()
     }
 
     return true;
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::RASModels::cohesiveKineticTheoryModel::mut() const
+{
+    // Without cohesion nuCoh_ is 0 and this is the stock rho*nut exactly
+    return this->rho_*(this->nut_ - nuCoh_);
+}
+
+
+Foam::tmp<Foam::scalarField>
+Foam::RASModels::cohesiveKineticTheoryModel::mut(const label patchi) const
+{
+    return
+        this->rho_.boundaryField()[patchi]
+       *(this->nut_.boundaryField()[patchi] - nuCoh_.boundaryField()[patchi]);
 }
 
 

@@ -35,6 +35,16 @@ Description
     Theta is the stock algebraic value: the cohesive viscosity and pressure
     still act, the cohesive dissipation and pressure work do not.
 
+    Heat transport: twoPhaseEulerFoam gives the particle energy equation the
+    eddy diffusivity mut/Prt of the phase's turbulence model.  mut() here
+    is rho (nu_KT + nu_fric), without the cohesive viscosity (project
+    choice): mu_coh is the plastic stress of contacts and agglomerates
+    (large where the bed barely shears, mu_coh ~ tau_y/gammaDot), not a
+    transport of enthalpy by velocity fluctuations.  Counting it made the
+    particle energy equation so stiff that its solver needed 6 times the
+    stock iterations (callgrind, liBed2D preview, N_Bo 960), which was most
+    of the cost of cohesion.  The momentum equation uses the full nut.
+
     With cohesionModel none, or Gu at N_Bo = 0, every field is bit for bit
     that of the stock kineticTheory model (tests/test_exactReduction.py).
 
@@ -150,6 +160,10 @@ class cohesiveKineticTheoryModel
             volScalarField gs0_;
             volScalarField kappa_;
             volScalarField nuFric_;
+
+            //- The part of nut that is the cohesive viscosity mu_coh/rho
+            //  (after the maxNut limit): excluded from mut()
+            volScalarField nuCoh_;
 
             //- Cohesive stress scale sigma_c [Pa]
             volScalarField sigmaC_;
@@ -287,6 +301,13 @@ public:
         {
             return this->nut(patchi);
         }
+
+        //- Dynamic eddy viscosity of the heat transport (EEqns):
+        //  rho (nut - nu_coh), see the description
+        virtual tmp<volScalarField> mut() const;
+
+        //- mut() on a patch
+        virtual tmp<scalarField> mut(const label patchi) const;
 
         //- Not defined for the particle phase
         virtual tmp<volScalarField> k() const;
