@@ -16,12 +16,18 @@ Description
       the choice of the reference study; its relative error is below 2 %
       over x > 0 (maximum 1.97 % near x = 2), exact at 0 and asymptotically
       exact as x -> infinity.
-    - exact: the Winitzki value refined to machine precision, with Halley's
-      iteration on w e^w - x for x < 1 and Newton's iteration on
-      w + ln w - ln x (no overflow of e^w) for x >= 1.
+    - exact: W to machine precision (relative error below 4e-16) with a
+      fixed number of Fritsch-Shafer-Crowley (FSC) steps on w + ln w = ln x
+      (fourth order, no e^w, so no overflow) and no convergence test, from
+      a piecewise start value: the series below x = 1e-8 (exact there),
+      near-minimax rational fits in x below e and in t = ln x for
+      1 <= t < 100, each accurate to 2e-6 so that one FSC step is enough,
+      and Winitzki's value with two steps beyond: one or two logarithms
+      per evaluation.
 
     W(x)/x is formed without cancellation as x -> 0: log1p(x)/x is used for
-    L/x, and the limit 1 is returned at x = 0.  At x = +inf, W = +inf and
+    L/x (winitzki), the rational fit of W/x itself below e (exact), and the
+    limit 1 is returned at x = 0.  At x = +inf, W = +inf and
     W/x = 0.  Negative x (outside the physical range here) is treated as 0.
 
     References:
@@ -29,6 +35,10 @@ Description
         Winitzki, S. (2003).
         Uniform approximations for transcendental functions.
         Lecture Notes in Computer Science 2667, 780-789.
+
+        Fritsch, F.N., Shafer, R.E., Crowley, W.P. (1973).
+        Algorithm 443: Solution of the transcendental equation w e^w = x.
+        Communications of the ACM 16(2), 123-124.
 
         Corless, R.M., Gonnet, G.H., Hare, D.E.G., Jeffrey, D.J.,
         Knuth, D.E. (1996).

@@ -4,3 +4,10 @@
 
 scalar maxAlphaCo(GREAT);
 scalar maxTensionCo(0.5);
+
+// 1/|d| of each cell for the tension Courant number: half the sum of its face
+// areas over its volume (the mesh is static in twoPhaseEulerFoam)
+const scalarField cellInvDelta
+(
+    0.5*fvc::surfaceSum(mesh.magSf())().primitiveField()/mesh.V().field()
+);

@@ -2,12 +2,6 @@
 // log which criterion set it.  CoNum is the stock mixture/relative-velocity
 // Courant number from CourantNos.H.
 {
-    // Inverse cell size |d|^-1 ~ (1/2) sum |S_f| / V
-    const scalarField invDelta
-    (
-        0.5*fvc::surfaceSum(mesh.magSf())().primitiveField()/mesh.V().field()
-    );
-
     // Phase-fraction Courant number: each phase's own flux
     scalar alphaCoNum = 0;
     for (const phaseModel* phasePtr : {&phase1, &phase2})
@@ -40,7 +34,7 @@
                 (
                     max(-pPrime.primitiveField(), scalar(0))
                    /phasePtr->rho().primitiveField()
-                )*invDelta
+                )*cellInvDelta
             )*runTime.deltaTValue()
         );
     }

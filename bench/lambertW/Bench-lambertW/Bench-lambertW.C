@@ -21,9 +21,11 @@ Description
     The throughput is that of the scalar functions lambertW::W(x, m) and
     lambertW::WbyX(x, m) called through the library (as the cohesion model
     calls them), on one core, over nEvaluations (default 2e7) x values
-    spread log-uniformly over [1e-12, 1e12] (a table of 4096 values
-    cycled, so that the inputs stay in cache and the timing is that of the
-    evaluation), default 1e7.  The loop is timed by the CPU clock of the
+    spread log-uniformly over [1e-12, 1e12] (a table of 4096 values in a
+    fixed random order, cycled, so that the inputs stay in cache and the
+    timing is that of the evaluation; shuffled because the exact method
+    branches on the range of x, and sorted inputs would be predicted
+    perfectly, unlike the cells of a bed), default 1e7.  The loop is timed by the CPU clock of the
     thread (what one core delivers, insensitive to other jobs on a shared
     machine) and by std::chrono::steady_clock (wall); the sum of the results is printed so that
     the loop cannot be optimised away.
@@ -32,7 +34,9 @@ Description
 
 #include "lambertW.H"
 
+#include <algorithm>
 #include <chrono>
+#include <random>
 #include <cmath>
 #include <ctime>
 #include <cstdlib>
@@ -150,6 +154,7 @@ int main(int argc, char* argv[])
     {
         xs[i] = std::pow(10.0, -12.0 + 24.0*(i + 0.5)/nx);
     }
+    std::shuffle(xs.begin(), xs.end(), std::mt19937(20261214));
 
     double checksum = 0;
 
