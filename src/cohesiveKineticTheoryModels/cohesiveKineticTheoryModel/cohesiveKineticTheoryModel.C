@@ -497,6 +497,9 @@ bool Foam::RASModels::cohesiveKineticTheoryModel::read()
         return false;
     }
 
+    // new coefficients: a new pPrime
+    pPrimeCache_.clear();
+
     coeffDict().readEntry("equilibrium", equilibrium_);
     e_.readIfPresent(coeffDict());
     alphaMax_.readIfPresent(coeffDict());
@@ -583,7 +586,7 @@ Foam::RASModels::cohesiveKineticTheoryModel::R() const
 
 
 Foam::tmp<Foam::volScalarField>
-Foam::RASModels::cohesiveKineticTheoryModel::pPrime() const
+Foam::RASModels::cohesiveKineticTheoryModel::calcPPrime() const
 {
     const volScalarField& rho = phase_.rho();
 
@@ -627,6 +630,82 @@ Foam::RASModels::cohesiveKineticTheoryModel::pPrime() const
     }
 
     return tpPrime;
+}
+
+
+Foam::FixedList<const Foam::volScalarField*, 4>
+Foam::RASModels::cohesiveKineticTheoryModel::pPrimeInputFields() const
+{
+    return {&alpha_, &Theta_, &phase_.rho(), &sigmaC_};
+}
+
+
+namespace
+{
+    // Bit for bit the same values, internal and on every patch (NaN never
+    // equals, so a broken state is recomputed)
+    bool sameValues
+    (
+        const Foam::volScalarField& a,
+        const Foam::volScalarField& b
+    )
+    {
+        if (a.primitiveField() != b.primitiveField())
+        {
+            return false;
+        }
+        forAll(a.boundaryField(), patchi)
+        {
+            if (a.boundaryField()[patchi] != b.boundaryField()[patchi])
+            {
+                return false;
+            }
+        }
+        return true;
+    }
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::RASModels::cohesiveKineticTheoryModel::pPrime() const
+{
+    const FixedList<const volScalarField*, 4> inputs(pPrimeInputFields());
+
+    bool valid = pPrimeCache_.valid() && pPrimeInputs_.size() == 4;
+    for (label i = 0; valid && i < 4; ++i)
+    {
+        valid = sameValues(*inputs[i], pPrimeInputs_[i]);
+    }
+    // pPrime is local to each cell and its coupled-patch values, so the
+    // check is local too; every rank takes its own decision
+
+    if (!valid)
+    {
+        pPrimeCache_.reset(calcPPrime().ptr());
+        pPrimeInputs_.setSize(4);
+        forAll(inputs, i)
+        {
+            pPrimeInputs_.set
+            (
+                i,
+                new volScalarField
+                (
+                    IOobject
+                    (
+                        inputs[i]->name() + ":pPrimeInput",
+                        inputs[i]->instance(),
+                        inputs[i]->db(),
+                        IOobject::NO_READ,
+                        IOobject::NO_WRITE,
+                        false
+                    ),
+                    *inputs[i]
+                )
+            );
+        }
+    }
+
+    return tmp<volScalarField>::New(pPrimeCache_());
 }
 
 

@@ -165,6 +165,16 @@ class cohesiveKineticTheoryModel
             //  (after the maxNut limit): excluded from mut()
             volScalarField nuCoh_;
 
+        // pPrime() cache: twoPhaseEulerFoam's pEqn.H and the solver's
+        // implicit-operator limiter ask for it at the same state, and it
+        // is a tenth of a time step's cost on a small mesh
+
+            //- The last pPrime computed
+            mutable autoPtr<volScalarField> pPrimeCache_;
+
+            //- Its inputs when it was computed: alpha, Theta, rho, sigma_c
+            mutable PtrList<volScalarField> pPrimeInputs_;
+
             //- Cohesive stress scale sigma_c [Pa]
             volScalarField sigmaC_;
 
@@ -193,6 +203,12 @@ class cohesiveKineticTheoryModel
 
         //- |g| from the registry
         dimensionedScalar magG() const;
+
+        //- pPrime from the current state (pPrime() caches it)
+        tmp<volScalarField> calcPPrime() const;
+
+        //- The inputs of pPrime, in the order of pPrimeInputs_
+        FixedList<const volScalarField*, 4> pPrimeInputFields() const;
 
         //- Bulk viscosity lambda (Lun et al. 1984) from Theta and gs0
         tmp<volScalarField> bulkViscosity
