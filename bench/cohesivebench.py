@@ -97,10 +97,16 @@ class Mode:
     lambertw_evaluations: int
     regime_resolution: str
     regime_window: float
+    instructions_resolution: str
+    instructions_steps: tuple[int, int]
 
 
-FULL = Mode("full", "coarse", 30, "fine", 10, 10_000_000, "preview", 0.05)
-QUICK = Mode("quick", "preview", 20, "preview", 3, 2_000_000, "preview", 0.01)
+FULL = Mode(
+    "full", "coarse", 30, "fine", 10, 10_000_000, "preview", 0.05, "coarse", (3, 6)
+)
+QUICK = Mode(
+    "quick", "preview", 20, "preview", 3, 2_000_000, "preview", 0.01, "preview", (1, 2)
+)
 
 
 @dataclass
@@ -254,6 +260,8 @@ def _copy_reference(dst: Path, pseudo: bool) -> Path:
     ignore = shutil.ignore_patterns(
         "log.*", "postProcessing", "processor*", "runOptions", "[0-9]*", "*.foam"
     )
+    if dst.exists():  # a --workdir of an earlier run
+        shutil.rmtree(dst)
     shutil.copytree(CASE_2D, dst, ignore=ignore)
     shutil.copytree(CASE_2D / "0.orig", dst / "0")
     if pseudo:
@@ -620,6 +628,88 @@ def section_scaling(
         )
 
 
+def _callgrind_instructions(bench: Bench, case: Path, application: str) -> float:
+    """Instructions executed by one solver run under callgrind (nan if it
+    failed)."""
+    out = case / "callgrind.out"
+    result = bench.run(
+        [
+            "valgrind",
+            "--tool=callgrind",
+            f"--callgrind-out-file={out}",
+            application,
+        ],
+        case,
+        "log.callgrind",
+        check=False,
+    )
+    if result.returncode != 0 or not out.is_file():
+        return math.nan
+    for line in out.read_text(errors="replace").splitlines():
+        if line.startswith("totals:"):
+            return float(line.split()[1])
+    return math.nan
+
+
+def section_instructions(bench: Bench, mode: Mode, rows: list[Row]) -> None:
+    """1b. Step cost as instructions (callgrind): repeatable on a shared
+    machine, where the timings of section 1 are not.  Each variant runs
+    n1 and n2 steps from the same start; the difference is the cost of
+    n2 - n1 steps without the start-up."""
+    if shutil.which("valgrind") is None:
+        bench.say("instructions: valgrind not installed (etc/setup installs it)")
+        rows.append(
+            Row(
+                "instructions",
+                "-",
+                "instructions per cell-step",
+                "1",
+                samples=[math.nan],
+                notes="valgrind not installed",
+            )
+        )
+        return
+    n1, n2 = mode.instructions_steps
+    res = mode.instructions_resolution
+    bench.say(f"instructions: 2D bed, {res} mesh, preparing")
+    base = bench.work / "instructions"
+    base.mkdir(parents=True, exist_ok=True)
+    prepared, cells, start = _prepare_fixed_step_case(
+        bench, base / "prepared", res, pseudo=False
+    )
+    per_step: dict[str, float] = {}
+    for variant in STEP_VARIANTS:
+        counts = []
+        for n in (n1, n2):
+            bench.say(f"instructions: {variant.name}, {n} steps under callgrind")
+            case = _variant_case(
+                prepared, base / "run", variant, start + n * FIXED_DELTA_T
+            )
+            counts.append(_callgrind_instructions(bench, case, variant.application))
+        per_step[variant.name] = (counts[1] - counts[0]) / (n2 - n1)
+    stock = STEP_VARIANTS[0].name
+    for variant in STEP_VARIANTS:
+        value = per_step[variant.name]
+        rows.append(
+            Row(
+                "instructions",
+                f"2D {res} {variant.name}",
+                "instructions per cell-step",
+                "1",
+                cells,
+                [value / cells],
+                baseline="" if variant.name == stock else stock,
+                # a rate ratio, as in section 1: stock cost / variant cost
+                ratios=[] if variant.name == stock else [per_step[stock] / value],
+                target=""
+                if variant.name == stock
+                else f"ratio >= {TARGET_STEP_RATIO:.3f} (cost <= +10 %)",
+                notes=f"callgrind, {n2} minus {n1} steps of {FIXED_DELTA_T:g} s "
+                f"after {WARMUP_STEPS} warm-up steps",
+            )
+        )
+
+
 def section_lambertw(bench: Bench, mode: Mode, repeats: int, rows: list[Row]) -> None:
     """3. Lambert W throughput and accuracy."""
     bench.say("lambertW: building bench/lambertW/Bench-lambertW")
@@ -805,7 +895,7 @@ def _git_commit() -> str:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    sections = ("step", "scaling", "lambertW", "regime")
+    sections = ("step", "instructions", "scaling", "lambertW", "regime")
     parser = argparse.ArgumentParser(
         prog="bench/run",
         description="cohesiveFoam benchmarks: prints a table and writes "
@@ -872,6 +962,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         peaks_2d: dict[str, float] = {}
         if "step" in args.only:
             peaks_2d = section_step(bench, mode, args.repeats, rows)
+        if "instructions" in args.only:
+            section_instructions(bench, mode, rows)
         if "scaling" in args.only:
             section_scaling(bench, mode, args.repeats, rows, peaks_2d)
         if "lambertW" in args.only:

@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 
 TOP = Path(__file__).resolve().parent.parent
-SECTIONS = ("step", "scaling", "lambertW", "memory", "regime")
+SECTIONS = ("step", "instructions", "scaling", "lambertW", "memory", "regime")
 
 
 @pytest.mark.slow
@@ -59,6 +59,7 @@ def test_bench_quick(tmp_path: Path) -> None:
     metrics = {(r["section"], r["metric"]) for r in rows}
     for wanted in (
         ("step", "cell-steps/s (solver wall)"),
+        ("instructions", "instructions per cell-step"),
         ("scaling", "parallel efficiency"),
         ("lambertW", "W evaluations/s (CPU)"),
         ("lambertW", "max relative error of W"),
