@@ -102,7 +102,7 @@ class Mode:
 
 
 FULL = Mode(
-    "full", "coarse", 30, "fine", 10, 10_000_000, "preview", 0.05, "coarse", (3, 6)
+    "full", "coarse", 30, "fine", 20, 10_000_000, "preview", 0.05, "coarse", (3, 6)
 )
 QUICK = Mode(
     "quick", "preview", 20, "preview", 3, 2_000_000, "preview", 0.01, "preview", (1, 2)

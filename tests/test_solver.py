@@ -1,7 +1,9 @@
-"""cohesiveTwoPhaseEulerFoam (issue 4) on the stock fluidisedBed case (fast):
-equality with stock twoPhaseEulerFoam without cohesion, serial versus
-METIS-parallel agreement, restart continuity, the time-step log and the
-divergence guard.  The long regime-point runs are in test_regimePoints.py."""
+"""cohesiveTwoPhaseEulerFoam (issue 4), fast cases: equality with stock
+twoPhaseEulerFoam without cohesion, restart continuity, the time-step log
+and the divergence guard on the stock fluidisedBed; serial versus
+METIS-parallel agreement on the reference bed (liBed2D) and, for the
+schemes, on the fluidisedBed.  The 2 s regime-point runs are measurements
+(see the README), not tests."""
 
 from __future__ import annotations
 
