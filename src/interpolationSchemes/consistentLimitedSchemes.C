@@ -11,7 +11,7 @@ License
 
 Description
     TVD schemes whose limiter is the same on both sides of every face where
-    the field is flat across it (NVDTVDflatConsistent), so that serial and
+    the field is flat across it (flatConsistent), so that serial and
     decomposed runs assemble the same implicit convection matrices.  They
     take the same arguments as their OpenFOAM namesakes:
 
@@ -30,8 +30,7 @@ Description
 #include "vanLeer.H"
 #include "MUSCL.H"
 #include "Minmod.H"
-#include "NVDTVDflatConsistent.H"
-#include "NVDVTVDVflatConsistent.H"
+#include "flatConsistent.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

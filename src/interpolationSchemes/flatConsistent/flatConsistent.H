@@ -10,12 +10,15 @@ License
     Distributed under the GNU General Public License v3 or later.
 
 Class
-    Foam::NVDTVDflatConsistent
+    Foam::flatConsistent
 
 Description
-    Gradient-ratio function r of the TVD limiters (Sweby 1984) that gives the
+    Gradient-ratio functions r of the TVD limiters (Sweby 1984) that give the
     same limiter on both sides of every face, serial or parallel, where the
-    field is flat across the face.
+    field is flat across the face: flatConsistent<NVDTVD> for scalars (and
+    other types limited on their magSqr), flatConsistent<NVDVTVDV> for the
+    "V" schemes of vectors (limitedLinearV), which limit along the direction
+    of the face difference.
 
     The ratio of the upwind-cell gradient to the face gradient,
 
@@ -34,12 +37,16 @@ Description
     by 3e-2 (relative) after one step between 1 and 2 ranks, against 5e-8
     with upwind.
 
+    For vectors, NVDVTVDV divides (phi_N - phi_P) & (d & grad(phi)_C) by
+    |phi_N - phi_P|^2: where the velocity is uniform (a bed at rest or
+    accelerating as a block) both are round-off.
+
     Here a face difference below a round-off threshold,
 
         |phi_N - phi_P| <= flatTol*max(|phi_P|, |phi_N|),   flatTol = 1e-10,
 
     counts as flat and gives r = 1, the smooth-field value (central weight
-    for every TVD limiter).  Elsewhere r is NVDTVD's.  The interpolated face
+    for every TVD limiter).  Elsewhere r is the base class's.  The interpolated face
     value is unaffected (on a flat face every weight gives the same value);
     only the implicit weights of flat faces change, and they become
     independent of round-off.
@@ -49,10 +56,11 @@ SourceFiles
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef NVDTVDflatConsistent_H
-#define NVDTVDflatConsistent_H
+#ifndef flatConsistent_H
+#define flatConsistent_H
 
 #include "NVDTVD.H"
+#include "NVDVTVDV.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -60,26 +68,30 @@ namespace Foam
 {
 
 /*---------------------------------------------------------------------------*\
-                    Class NVDTVDflatConsistent Declaration
+                       Class flatConsistent Declaration
 \*---------------------------------------------------------------------------*/
 
-class NVDTVDflatConsistent
+template<class LimiterFunc>
+class flatConsistent
 :
-    public NVDTVD
+    public LimiterFunc
 {
 public:
+
+    typedef typename LimiterFunc::phiType phiType;
+    typedef typename LimiterFunc::gradPhiType gradPhiType;
 
     //- Relative face difference below which a face counts as flat: far
     //  above the round-off of a difference (1e-16) and of a Gauss
     //  gradient, far below any difference a solution resolves
     static constexpr scalar flatTol = 1e-10;
 
-    NVDTVDflatConsistent()
+    flatConsistent()
     {}
 
 
     //- True where the field is flat across the face
-    static bool flat(const scalar phiP, const scalar phiN)
+    static bool flat(const phiType& phiP, const phiType& phiN)
     {
         return mag(phiN - phiP) <= flatTol*max(mag(phiP), mag(phiN));
     }
@@ -87,41 +99,42 @@ public:
     scalar r
     (
         const scalar faceFlux,
-        const scalar phiP,
-        const scalar phiN,
-        const vector& gradcP,
-        const vector& gradcN,
+        const phiType& phiP,
+        const phiType& phiN,
+        const gradPhiType& gradcP,
+        const gradPhiType& gradcN,
         const vector& d
     ) const
     {
-        if (flat(phiP, phiN))
-        {
-            return 1;
-        }
-
-        return NVDTVD::r(faceFlux, phiP, phiN, gradcP, gradcN, d);
+        return
+            flat(phiP, phiN)
+          ? 1
+          : LimiterFunc::r(faceFlux, phiP, phiN, gradcP, gradcN, d);
     }
 
+    //- phict = 1 - (phi_N - phi_P)/(2 d & grad(phi)_C): its smooth-field
+    //  value (r = 1 means d & grad(phi)_C = phi_N - phi_P) is 1/2
     scalar phict
     (
         const scalar faceFlux,
-        const scalar phiP,
-        const scalar phiN,
-        const vector& gradcP,
-        const vector& gradcN,
+        const phiType& phiP,
+        const phiType& phiN,
+        const gradPhiType& gradcP,
+        const gradPhiType& gradcN,
         const vector& d
     ) const
     {
-        // phict = 1 - 0.5 (phiN - phiP)/(d & gradc): its smooth-field value
-        // (r = 1 means d & gradc = phiN - phiP) is 1/2
-        if (flat(phiP, phiN))
-        {
-            return 0.5;
-        }
-
-        return NVDTVD::phict(faceFlux, phiP, phiN, gradcP, gradcN, d);
+        return
+            flat(phiP, phiN)
+          ? 0.5
+          : LimiterFunc::phict(faceFlux, phiP, phiN, gradcP, gradcN, d);
     }
 };
+
+
+// The names the scheme macros paste into their type names
+typedef flatConsistent<NVDTVD> NVDTVDflatConsistent;
+typedef flatConsistent<NVDVTVDV> NVDVTVDVflatConsistent;
 
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
