@@ -340,7 +340,7 @@ def test_divergence_guard_stops_cleanly(foam: Runner, tmp_path: Path) -> None:
         values = field(case, written, name)
         assert np.all(np.isfinite(values)), name
     alpha = field(case, written, "alpha.particles")
-    assert alpha.max() <= 0.62 + 1e-3 and alpha.min() >= -1e-3
+    assert alpha.max() <= 0.62 + 1e-2 and alpha.min() >= -1e-2  # the tolerance
     # the broken step is not written, and nothing written before was lost
     failed = f"{float(written) + 1e-3:.12g}"
     assert not (case / failed).exists()

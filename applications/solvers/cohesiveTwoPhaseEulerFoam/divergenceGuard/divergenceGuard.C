@@ -18,7 +18,7 @@ void Foam::divergenceGuard::read()
     );
 
     active_ = dict.getOrDefault<bool>("active", true);
-    alphaTolerance_ = dict.getOrDefault<scalar>("alphaTolerance", 1e-3);
+    alphaTolerance_ = dict.getOrDefault<scalar>("alphaTolerance", 1e-2);
     maxNonConverged_ = dict.getOrDefault<label>("maxNonConverged", 20);
 
     if (alphaTolerance_ <= 0 || maxNonConverged_ <= 0)
@@ -170,7 +170,7 @@ Foam::divergenceGuard::divergenceGuard
     mesh_(mesh),
     fluid_(fluid),
     active_(true),
-    alphaTolerance_(1e-3),
+    alphaTolerance_(1e-2),
     maxNonConverged_(20),
     nNonConverged_(0)
 {

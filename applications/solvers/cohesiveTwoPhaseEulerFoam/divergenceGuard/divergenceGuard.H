@@ -18,12 +18,20 @@ Description
     reports the field, cell, position and time, and exits non-zero.
     Nothing written before is touched.
 
+    alphaTolerance defaults to 1e-2: MULES bounds alpha by alphaMax, but the
+    implicit phase-pressure correction after it may overshoot a little in a
+    compacting bed.  Measured on liBed2D (preview) at (N_Bo, alpha_coh,1) =
+    (960, 10): max alpha 0.6308 at dt 1e-4 (alphaMax 0.63), and 0.6343 for
+    stock twoPhaseEulerFoam at dt 5e-4; a diverging run leaves [0, 1] within
+    a few steps, so 1e-2 loses nothing and does not stop sound runs for a
+    tenth of a percent of overpacking (1e-3 did).
+
     controlDict (all optional):
     \verbatim
         divergenceGuard
         {
             active          yes;
-            alphaTolerance  1e-3;   // > 0
+            alphaTolerance  1e-2;   // > 0
             maxNonConverged 20;     // consecutive time steps, > 0
         }
     \endverbatim
