@@ -8,12 +8,13 @@ schemes, on the fluidisedBed.  The 2 s regime-point runs are measurements
 from __future__ import annotations
 
 import os
+import re
 import shutil
 from pathlib import Path
 
 import numpy as np
 import pytest
-from foamlib import FoamFile
+from foamlib import FoamFieldFile, FoamFile
 
 from conftest import STOCK_TUTORIALS, TOP, Runner, copy_case
 
@@ -345,3 +346,33 @@ def test_divergence_guard_stops_cleanly(foam: Runner, tmp_path: Path) -> None:
     failed = f"{float(written) + 1e-3:.12g}"
     assert not (case / failed).exists()
     assert (case / "0.002" / "alpha.particles").is_file()
+
+
+def test_divergence_guard_stops_on_a_nan(foam: Runner, tmp_path: Path) -> None:
+    """A NaN in the gas velocity (written in binary, the only way to put one
+    in a field file), floating-point traps off: the NaN reaches the pressure
+    equation in the first corrector, where the guard stops the run with the
+    field's name; no time directory is written over the start."""
+    case = stock_case(foam, tmp_path / "nan", 5, 5)
+    velocity = FoamFieldFile(case / "0/U.air")
+    u = np.tile(np.array([0.0, 0.25, 0.0]), (6000, 1))
+    u[100, 1] = np.nan
+    velocity.format = "binary"
+    velocity.internal_field = u
+    # the boundary values may not refer to a binary internal field
+    raw = (case / "0/U.air").read_bytes()
+    (case / "0/U.air").write_bytes(
+        raw.replace(b"$internalField", b"uniform (0 0.25 0)")
+    )
+    untrapped = Runner({**foam.env, "FOAM_SIGFPE": "false"})
+    proc = untrapped(
+        ["cohesiveTwoPhaseEulerFoam"], cwd=case, log="log.nan", check=False
+    )
+    out = proc.stdout + proc.stderr
+    assert proc.returncode != 0
+    assert re.search(r"divergenceGuard: field (p_rgh|p|U\.\w+) is not finite", out), (
+        out[-3000:]
+    )
+    assert "(time step 1)" in out
+    assert "the last good time step 0 is the start time" in out
+    assert sorted(d.name for d in case.iterdir() if d.name[0].isdigit()) == ["0"]
