@@ -5,8 +5,10 @@ Class
     Foam::divergenceGuard
 
 Description
-    Stops a diverging two-fluid run cleanly.  After each time step check()
-    looks for
+    Stops a diverging two-fluid run cleanly.  The solver calls
+    checkPhaseFractions() after each alpha solve, checkFinite() after each
+    pressure corrector and check() (both, and the solver test) after each
+    time step; together they look for
       - a phase fraction outside [-alphaTolerance, alphaMax + alphaTolerance]
         (alphaMax of each phase; 1 for the gas),
       - a NaN or Inf in the phase fractions, velocities, p, p_rgh and the
