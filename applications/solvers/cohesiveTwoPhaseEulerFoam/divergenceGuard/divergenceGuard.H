@@ -7,7 +7,7 @@ Class
 Description
     Stops a diverging two-fluid run cleanly.  The solver calls
     checkPhaseFractions() after each alpha solve, checkFinite() after each
-    pressure corrector and check() (both, and the solver test) after each
+    pressure corrector and check() (both, plus the p_rgh convergence) after each
     time step; together they look for
       - a phase fraction outside [-alphaTolerance, alphaMax + alphaTolerance]
         (alphaMax of each phase; 1 for the gas),
