@@ -530,6 +530,115 @@ def test_restart_continuity(
     assert abs(second - float(rows[-1][2])) > 1e-3 * abs(float(rows[-1][2]))
 
 
+def _own_write_interval_functions(steps: int) -> str:
+    """The five objects, each with its own writeControl every `steps` steps."""
+    return "\n".join(
+        f'    {f} {{ #includeEtc "caseDicts/postProcessing/{f}"'
+        f" writeControl timeStep; writeInterval {steps};"
+        + (
+            " tauShear Theta.particles; tauYield nut.particles;"
+            if f in ("shearYieldRatio", "fluidizationRegime")
+            else ""
+        )
+        + " }"
+        for f in DAT_FILES
+    )
+
+
+def _cohesive_kinetic_theory(case: Path) -> None:
+    turbulence = case / "constant/turbulenceProperties.particles"
+    text = turbulence.read_text().replace(
+        "RASModel kineticTheory;", "RASModel cohesiveKineticTheory;"
+    )
+    assert "cohesiveKineticTheory" in text
+    turbulence.write_text(text)
+
+
+@pytest.mark.slow
+def test_state_stored_at_every_case_write(
+    site_foam: Runner, meshed_bed: Path, tmp_path: Path
+) -> None:
+    """Issue 14: the case writes every 10 steps, the objects' own
+    writeControl every 20.  A restart from step 30 (a case write that is no
+    object write) must resume with all 30 samples; before, the stored state
+    was that of step 20, and the restarted run ended with 50 of 60."""
+    functions = _own_write_interval_functions(20)
+    common = {
+        "writeControl": "timeStep",
+        "writeInterval": "10",
+        "writeFormat": "binary",
+        "libs": '("libcohesiveKineticTheoryModels.so")',
+    }
+    full = clone(meshed_bed, tmp_path / "full")
+    _cohesive_kinetic_theory(full)
+    set_control(full, functions, endTime="0.012", **common)
+    halves = clone(full, tmp_path / "halves")
+    site_foam(["cohesiveTwoPhaseEulerFoam"], cwd=full, log="log.run")
+
+    set_control(halves, functions, endTime="0.006", **common)
+    site_foam(["cohesiveTwoPhaseEulerFoam"], cwd=halves, log="log.run1")
+    set_control(halves, functions, endTime="0.012", startFrom="latestTime", **common)
+    site_foam(["cohesiveTwoPhaseEulerFoam"], cwd=halves, log="log.run2")
+
+    _, rows = read_dat(out(halves, "shearYieldRatio", "F.dat", start="0.006"))
+    assert rows[-1][0] == "0.012"
+    assert rows[-1][2] == "60"
+    for func in DAT_FILES:
+        ra = last_row(out(full, func, DAT_FILES[func][0]))
+        rb = last_row(out(halves, func, DAT_FILES[func][0], start="0.006"))
+        for key in ra:
+            assert rb[key] == pytest.approx(ra[key], rel=1e-7, abs=1e-15), (
+                func,
+                key,
+            )
+
+
+@pytest.mark.slow
+def test_missing_state_is_an_error(
+    site_foam: Runner, meshed_bed: Path, tmp_path: Path
+) -> None:
+    """Issue 14: a restart after timeStart without the stored state (deleted
+    uniform/functionObjects, or a missing per-cell accumulator) stops with
+    the file named instead of silently averaging afresh; restartOnRestart
+    true is the way to average afresh on purpose."""
+    functions = _own_write_interval_functions(10)
+    common = {
+        "writeControl": "timeStep",
+        "writeInterval": "10",
+        "libs": '("libcohesiveKineticTheoryModels.so")',
+    }
+    case = clone(meshed_bed, tmp_path / "case")
+    _cohesive_kinetic_theory(case)
+    set_control(case, functions, endTime="0.002", **common)
+    site_foam(["cohesiveTwoPhaseEulerFoam"], cwd=case, log="log.run1")
+    set_control(case, functions, endTime="0.004", startFrom="latestTime", **common)
+
+    shutil.rmtree(case / "0.002/uniform/functionObjects")
+    proc = site_foam(
+        ["cohesiveTwoPhaseEulerFoam"], cwd=case, log="log.run2", check=False
+    )
+    text = proc.stdout + proc.stderr
+    assert proc.returncode != 0
+    assert "functionObjectProperties" in text and "restartOnRestart" in text
+    assert not (case / "0.004").exists()
+
+    # Averaging afresh on purpose
+    fresh = functions.replace("}", " restartOnRestart true; }")
+    set_control(case, fresh, endTime="0.004", startFrom="latestTime", **common)
+    site_foam(["cohesiveTwoPhaseEulerFoam"], cwd=case, log="log.run3")
+    _, rows = read_dat(out(case, "shearYieldRatio", "F.dat", start="0.002"))
+    assert rows[-1][2] == "10"
+
+    # A missing per-cell accumulator of a stored state
+    (case / "0.004/solidsVelocityVariance:UMean").unlink()
+    set_control(case, functions, endTime="0.006", startFrom="latestTime", **common)
+    proc = site_foam(
+        ["cohesiveTwoPhaseEulerFoam"], cwd=case, log="log.run4", check=False
+    )
+    assert proc.returncode != 0
+    assert "solidsVelocityVariance:UMean" in proc.stdout + proc.stderr
+
+
 @pytest.mark.slow
 def test_postprocess_equals_in_run(
     site_foam: Runner, meshed_bed: Path, tmp_path: Path

@@ -35,6 +35,12 @@ class CaseResult:
     variance_axial: float | None = None
     variance_lateral: float | None = None
     latest_time: float | None = None
+    #: batch-means standard errors of the time averages, by attribute name
+    #: (from regime.dat's and Theta.dat's ``<name>_stdErr`` columns)
+    standard_errors: dict[str, float] = field(default_factory=dict)
+    #: the sampling window of regime.dat: first and last sample time, the
+    #: number of closed batches and their size in samples
+    window: dict[str, float] = field(default_factory=dict)
     sources: dict[str, str] = field(default_factory=dict)
     missing: dict[str, str] = field(default_factory=dict)
     errors: list[str] = field(default_factory=list)
@@ -146,12 +152,17 @@ def analyse_case(
 
     theta = load("Theta.dat")
     if theta is not None:
-        guarded(
-            "Theta.dat",
-            lambda: setattr(
-                r, "Theta_mean", _finite(float(theta.last()["Theta_mean"]))
-            ),
-        )
+
+        def _theta() -> None:
+            last = theta.last()
+            r.Theta_mean = _finite(float(last["Theta_mean"]))
+            se = (
+                _finite(float(last["Theta_stdErr"])) if "Theta_stdErr" in last else None
+            )
+            if se is not None:
+                r.standard_errors["Theta_mean"] = se
+
+        guarded("Theta.dat", _theta)
     variance = load("variance.dat")
     if variance is not None:
 
@@ -179,6 +190,26 @@ def analyse_case(
         for name in ("alphaSpread", "tensileCellFraction"):
             if name in last:
                 setattr(r, name, _finite(float(last[name])))
+        # The decider's time averages carry their standard errors: they
+        # replace the other objects' figures (the same definitions)
+        if "F_stdErr" in last:
+            for name, column in (
+                ("F_Rtau_lt_1", "F_Rtau_lt_1"),
+                ("alphaBed", "alphaBed"),
+                ("alphaEmulsion", "alphaEmulsion"),
+                ("meanSolidsSpeed", "meanSolidsSpeed"),
+                ("tensileCellFraction", "tensileCellFraction"),
+            ):
+                setattr(r, name, _finite(float(last[column])))
+                se = _finite(float(last[column.split("_Rtau")[0] + "_stdErr"]))
+                if se is not None:
+                    r.standard_errors[name] = se
+            r.window = {
+                "start": float(last["windowStart"]),
+                "end": float(last["time"]),
+                "nBatches": float(last["nBatches"]),
+                "batchSize": float(last["batchSize"]),
+            }
         if r.F_Rtau_lt_1 is None and "F_Rtau_lt_1" in last:
             r.F_Rtau_lt_1 = _finite(float(last["F_Rtau_lt_1"]))
         return r

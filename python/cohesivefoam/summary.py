@@ -57,11 +57,27 @@ def summary_lines(
         lines.append(("regime", "n/a (" + "; ".join(r.reasons) + ")"))
     else:
         lines.append(("regime", f"{r.regime} (classified: {'; '.join(r.reasons)})"))
+    if r.window:
+        w = r.window
+        lines.append(
+            (
+                "averaging window",
+                f"{w['start']:g} to {w['end']:g} s; standard errors from"
+                f" {w['nBatches']:.0f} batch means of {w['batchSize']:.0f}"
+                " samples (regime.dat)",
+            )
+        )
     for label, attr, files, fmt in _QUANTITIES:
         value = getattr(r, attr)
-        lines.append(
-            (label, fmt.format(value) if value is not None else _missing(r, files))
-        )
+        if value is None:
+            lines.append((label, _missing(r, files)))
+            continue
+        text = fmt.format(value)
+        if attr in r.standard_errors:
+            text += f" ± {r.standard_errors[attr]:.2g}"
+        elif r.window:
+            text += " ± n/a (fewer than 2 batches)"
+        lines.append((label, text))
     wall, logs = wall_time(case)
     lines.append(("wall time", wall))
     lines.append(

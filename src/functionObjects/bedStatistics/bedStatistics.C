@@ -185,6 +185,13 @@ Foam::functionObjects::bedStatistics::bedStatistics
         Info<< "    " << this->name() << ": restarting with "
             << nSamples_ << " samples" << endl;
     }
+    else if (stateRequired())
+    {
+        missingState
+        (
+            "entry sums of uniform/functionObjects/functionObjectProperties"
+        );
+    }
 }
 
 
@@ -213,13 +220,8 @@ bool Foam::functionObjects::bedStatistics::read(const dictionary& dict)
 }
 
 
-bool Foam::functionObjects::bedStatistics::execute()
+void Foam::functionObjects::bedStatistics::sample()
 {
-    if (!sampleNow())
-    {
-        return true;
-    }
-
     const tmp<volScalarField::Internal> talpha
     (
         getField<scalar>(alphaName_, "phase")
@@ -304,31 +306,9 @@ bool Foam::functionObjects::bedStatistics::execute()
         "time alphaBed alphaEmulsion meanSolidsSpeed tensileToCompressive",
         vals
     );
-
-    return true;
 }
 
 
-bool Foam::functionObjects::bedStatistics::write()
-{
-    if (stateWriteTime())
-    {
-        writeState();
-    }
-
-    return true;
-}
-
-
-bool Foam::functionObjects::bedStatistics::end()
-{
-    if (postProcess)
-    {
-        writeState();
-    }
-
-    return true;
-}
 
 
 // ************************************************************************* //

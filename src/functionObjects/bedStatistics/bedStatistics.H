@@ -128,8 +128,6 @@ class bedStatistics
         //- Running values: alphaBed, alphaEmulsion, speed, ratio
         scalarList values() const;
 
-        //- Store the state, write the fields and the profile/CDF files
-        void writeState();
 
 
 public:
@@ -158,14 +156,14 @@ public:
         //- Read the settings
         virtual bool read(const dictionary& dict);
 
-        //- Sample
-        virtual bool execute();
+        //- Take one sample (execute() calls it inside the window)
+        virtual void sample();
 
-        //- Write at write times
-        virtual bool write();
+        //- Store the restart state and rewrite the snapshots (execute()
+        //  calls it at every write time of the case)
+        virtual void writeState();
 
-        //- Write at the end (postProcess mode)
-        virtual bool end();
+
 };
 
 

@@ -95,9 +95,31 @@ bool Foam::functionObjects::cohesivePhaseFunctionObject::restartAllowed() const
 }
 
 
-bool Foam::functionObjects::cohesivePhaseFunctionObject::stateWriteTime() const
+bool Foam::functionObjects::cohesivePhaseFunctionObject::stateRequired() const
 {
-    return time().writeTime();
+    const Time& runTime = time();
+
+    return
+        restartAllowed()
+     && runTime.startTime().value()
+      > timeStart_ + 0.5e-6*runTime.deltaTValue();
+}
+
+
+void Foam::functionObjects::cohesivePhaseFunctionObject::missingState
+(
+    const string& what
+) const
+{
+    FatalIOErrorInFunction(dict_)
+        << type() << " '" << name() << "': the run starts at time "
+        << time().timeName() << ", after timeStart = " << timeStart_
+        << ", but the stored state of the earlier samples (" << what.c_str()
+        << ") is missing in " << time().timePath() << nl
+        << "    The averages would silently restart from scratch.  Restore"
+        << " the time directory's state, or set restartOnRestart true"
+        << " to average from this time on."
+        << exit(FatalIOError);
 }
 
 
@@ -167,6 +189,29 @@ void Foam::functionObjects::cohesivePhaseFunctionObject::writeStateField
     const unsigned int oldPrecision = IOstream::defaultPrecision(17);
     field.write();
     IOstream::defaultPrecision(oldPrecision);
+}
+
+
+void Foam::functionObjects::cohesivePhaseFunctionObject::readBatchState
+(
+    const word& key,
+    batchMeans& stats
+) const
+{
+    dictionary state;
+    if (getDict(key, state))
+    {
+        stats = batchMeans(state);
+    }
+    else
+    {
+        WarningInFunction
+            << type() << " '" << name() << "': no entry " << key
+            << " in the function-object state of time " << time().timeName()
+            << " (uniform/functionObjects/functionObjectProperties): the"
+            << " standard errors start afresh, the averages do not"
+            << endl;
+    }
 }
 
 
@@ -365,6 +410,42 @@ bool Foam::functionObjects::cohesivePhaseFunctionObject::read
 
     restartOnRestart_ = dict.lookupOrDefault<bool>("restartOnRestart", false);
     writePrecision_ = readLabelInRange(dict, "writePrecision", 12, 1, 17);
+
+    return true;
+}
+
+
+bool Foam::functionObjects::cohesivePhaseFunctionObject::execute()
+{
+    if (sampleNow())
+    {
+        sample();
+    }
+
+    // The case's write time, not the object's: a restart from any written
+    // time must find the state of that time (the state dictionary is
+    // written by functionObjectList after execute(), the state fields here)
+    if (time().writeTime())
+    {
+        writeState();
+    }
+
+    return true;
+}
+
+
+bool Foam::functionObjects::cohesivePhaseFunctionObject::write()
+{
+    return true;
+}
+
+
+bool Foam::functionObjects::cohesivePhaseFunctionObject::end()
+{
+    if (postProcess)
+    {
+        writeState();
+    }
 
     return true;
 }

@@ -25,13 +25,17 @@ Description
       a time series appended at each sample and snapshot files rewritten at
       write times and at the end;
     - restart: scalars and histograms are kept in the function-object state
-      (<time>/uniform/functionObjects/functionObjectProperties, written with
-      16 digits at write times), per-cell accumulators as fields written to
-      the time directories at write times with 17 digits, so that a run
-      0 -> T and a run 0 -> T/2 -> T accumulate the same statistics.  The
-      state is read on construction unless \c restartOnRestart is true or
-      the object runs in postProcess mode (which always starts afresh over
-      the selected times).
+      (<time>/uniform/functionObjects/functionObjectProperties), per-cell
+      accumulators as fields written to the time directories with 17
+      digits, so that a run 0 -> T and a run 0 -> T/2 -> T accumulate the
+      same statistics.  The state is stored at every write time of the case
+      (execute() does it, whatever the object's own writeControl: a restart
+      can start from any written time) and read on construction unless
+      \c restartOnRestart is true or the object runs in postProcess mode
+      (which always starts afresh over the selected times).  A restart that
+      starts after timeStart without the stored state is a fatal error
+      naming the missing file (the averages would silently lose the earlier
+      samples); \c restartOnRestart true starts them afresh on purpose.
 
     All reductions are global (gSum, reduce, listCombineGather), so serial
     and decomposed runs give the same statistics up to round-off.
@@ -66,6 +70,7 @@ SourceFiles
 #include "fvMeshFunctionObject.H"
 #include "volFields.H"
 #include "OFstream.H"
+#include "batchMeans.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -173,8 +178,20 @@ protected:
         //- Restart from a stored state?
         bool restartAllowed() const;
 
-        //- Is this a time at which the state/snapshots are written?
-        bool stateWriteTime() const;
+        //- Take one sample (execute() calls it inside the window)
+        virtual void sample() = 0;
+
+        //- Store the restart state and rewrite the snapshots
+        virtual void writeState() = 0;
+
+        //- Is a stored state required?  On a restart (not postProcess, not
+        //  restartOnRestart) that starts after timeStart, the samples of
+        //  the window before the start time live only in the stored state
+        bool stateRequired() const;
+
+        //- FatalIOError for a required state that is missing: \p what
+        //  names the missing entry or file
+        void missingState(const string& what) const;
 
         //- The output directory postProcessing/<name>/<startTime>
         fileName outputDir() const;
@@ -213,6 +230,11 @@ protected:
             setProperty(key, value);
             IOstream::defaultPrecision(oldPrecision);
         }
+
+        //- Restore \p stats from the function-object state entry \p key;
+        //  without it (a state written before the standard errors existed)
+        //  the errors start afresh, with a warning
+        void readBatchState(const word& key, batchMeans& stats) const;
 
         //- Write a state field with 17 significant digits
         void writeStateField(const regIOobject& field) const;
@@ -253,6 +275,17 @@ public:
 
         //- Read the common entries
         virtual bool read(const dictionary& dict);
+
+        //- Sample when the time is in the window; store the state at every
+        //  write time of the case
+        virtual bool execute();
+
+        //- Nothing: the state is stored by execute() at the case's write
+        //  times, the time series at every sample
+        virtual bool write();
+
+        //- postProcess: store the state and snapshots of the selected times
+        virtual bool end();
 };
 
 

@@ -133,6 +133,11 @@ Foam::functionObjects::cohesivePhaseFunctionObject::newStateField
         return tmp<VolFieldType>::New(io, mesh_);
     }
 
+    if (stateRequired())
+    {
+        missingState("field " + io.name());
+    }
+
     io.readOpt() = IOobject::NO_READ;
 
     return tmp<VolFieldType>::New

@@ -112,6 +112,12 @@ Foam::functionObjects::fluidizationRegime::fluidizationRegime
     sums_(8, Zero),
     alphaMean_(0),
     alphaM2_(0),
+    FBatches_(),
+    alphaBedBatches_(),
+    alphaEmulsionBatches_(),
+    speedBatches_(),
+    tensileBatches_(),
+    windowStart_(-1),
     lastRegime_(-1)
 {
     read(dict);
@@ -122,9 +128,22 @@ Foam::functionObjects::fluidizationRegime::fluidizationRegime
         alphaMean_ = getProperty<scalar>("alphaMean");
         alphaM2_ = getProperty<scalar>("alphaM2");
         nSamples_ = getProperty<scalar>("nSamples");
+        windowStart_ = getProperty<scalar>("windowStart", -1);
+        readBatchState("FBatches", FBatches_);
+        readBatchState("alphaBedBatches", alphaBedBatches_);
+        readBatchState("alphaEmulsionBatches", alphaEmulsionBatches_);
+        readBatchState("speedBatches", speedBatches_);
+        readBatchState("tensileBatches", tensileBatches_);
 
         Info<< "    " << this->name() << ": restarting with "
             << nSamples_ << " samples" << endl;
+    }
+    else if (stateRequired())
+    {
+        missingState
+        (
+            "entry sums of uniform/functionObjects/functionObjectProperties"
+        );
     }
 }
 
@@ -155,13 +174,8 @@ bool Foam::functionObjects::fluidizationRegime::read(const dictionary& dict)
 }
 
 
-bool Foam::functionObjects::fluidizationRegime::execute()
+void Foam::functionObjects::fluidizationRegime::sample()
 {
-    if (!sampleNow())
-    {
-        return true;
-    }
-
     const tmp<volScalarField::Internal> talpha
     (
         getField<scalar>(alphaName_, "phase")
@@ -227,6 +241,16 @@ bool Foam::functionObjects::fluidizationRegime::execute()
     }
     nSamples_ += 1;
 
+    FBatches_.add(increments[0], increments[1]);
+    alphaBedBatches_.add(increments[6], increments[3]);
+    alphaEmulsionBatches_.add(increments[4], increments[5]);
+    speedBatches_.add(increments[7], increments[6]);
+    tensileBatches_.add(increments[2], increments[1]);
+    if (windowStart_ < 0)
+    {
+        windowStart_ = time().value();
+    }
+
     const scalarList e(evidence());
     const regime r = classify(e);
 
@@ -251,7 +275,9 @@ bool Foam::functionObjects::fluidizationRegime::execute()
             (
                 "regime.dat",
                 "time regime F_Rtau_lt_1 alphaSpread alphaBed alphaEmulsion"
-                " meanSolidsSpeed tensileCellFraction"
+                " meanSolidsSpeed tensileCellFraction F_stdErr"
+                " alphaBed_stdErr alphaEmulsion_stdErr meanSolidsSpeed_stdErr"
+                " tensileCellFraction_stdErr nBatches batchSize windowStart"
             );
         }
 
@@ -261,24 +287,33 @@ bool Foam::functionObjects::fluidizationRegime::execute()
         {
             os  << ' ' << v;
         }
-        os  << endl;
+        os  << ' ' << FBatches_.standardError()
+            << ' ' << alphaBedBatches_.standardError()
+            << ' ' << alphaEmulsionBatches_.standardError()
+            << ' ' << speedBatches_.standardError()
+            << ' ' << tensileBatches_.standardError()
+            << ' ' << FBatches_.nBatches() << ' ' << FBatches_.batchSize()
+            << ' ' << windowStart_ << endl;
     }
-
-    return true;
 }
 
 
-bool Foam::functionObjects::fluidizationRegime::write()
+void Foam::functionObjects::fluidizationRegime::writeState()
 {
-    if (stateWriteTime())
-    {
-        setPreciseProperty("sums", sums_);
-        setPreciseProperty("alphaMean", alphaMean_);
-        setPreciseProperty("alphaM2", alphaM2_);
-        setPreciseProperty("nSamples", nSamples_);
-    }
-
-    return true;
+    setPreciseProperty("sums", sums_);
+    setPreciseProperty("alphaMean", alphaMean_);
+    setPreciseProperty("alphaM2", alphaM2_);
+    setPreciseProperty("nSamples", nSamples_);
+    setPreciseProperty("windowStart", windowStart_);
+    setPreciseProperty("FBatches", FBatches_.state());
+    setPreciseProperty("alphaBedBatches", alphaBedBatches_.state());
+    setPreciseProperty
+    (
+        "alphaEmulsionBatches",
+        alphaEmulsionBatches_.state()
+    );
+    setPreciseProperty("speedBatches", speedBatches_.state());
+    setPreciseProperty("tensileBatches", tensileBatches_.state());
 }
 
 

@@ -15,7 +15,15 @@ Description
         # time regime F_Rtau_lt_1 alphaSpread alphaBed alphaEmulsion
           meanSolidsSpeed tensileCellFraction
 
-    and to the log (Info when the regime changes).
+    and to the log (Info when the regime changes), followed by the standard
+    errors of the time averages and their sampling window
+
+          F_stdErr alphaBed_stdErr alphaEmulsion_stdErr
+          meanSolidsSpeed_stdErr tensileCellFraction_stdErr
+          nBatches batchSize windowStart
+
+    (batch means over the samples so far, see batchMeans; NaN until two
+    batches are closed).  alphaSpread, a pooled spread, has none.
 
     The statistics are recomputed here (not taken from the other objects,
     which may be absent or configured differently); a few field passes per
@@ -85,6 +93,7 @@ SourceFiles
 #define functionObjects_fluidizationRegime_H
 
 #include "cohesivePhaseFunctionObject.H"
+#include "batchMeans.H"
 #include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -144,6 +153,18 @@ private:
         scalar alphaMean_;
         scalar alphaM2_;
 
+        //- The time averages again, per sample, for their standard errors
+        //  (batch means): F, alphaBed, alphaEmulsion, meanSolidsSpeed,
+        //  tensileCellFraction
+        batchMeans FBatches_;
+        batchMeans alphaBedBatches_;
+        batchMeans alphaEmulsionBatches_;
+        batchMeans speedBatches_;
+        batchMeans tensileBatches_;
+
+        //- Time of the first sample of the window (restart state)
+        scalar windowStart_;
+
         //- Last regime (for reporting changes)
         label lastRegime_;
 
@@ -183,11 +204,14 @@ public:
         //- Read the settings
         virtual bool read(const dictionary& dict);
 
-        //- Sample and classify
-        virtual bool execute();
+        //- Take one sample (execute() calls it inside the window)
+        virtual void sample();
 
-        //- Store the state at write times
-        virtual bool write();
+        //- Store the restart state and rewrite the snapshots (execute()
+        //  calls it at every write time of the case)
+        virtual void writeState();
+
+
 };
 
 

@@ -33,7 +33,9 @@ Foam::functionObjects::granularTemperatureAverage::granularTemperatureAverage
 :
     cohesivePhaseFunctionObject(name, runTime, dict),
     sumAlphaThetaV_(0),
-    sumAlphaV_(0)
+    sumAlphaV_(0),
+    ThetaBatches_(),
+    windowStart_(-1)
 {
     read(dict);
 
@@ -42,9 +44,18 @@ Foam::functionObjects::granularTemperatureAverage::granularTemperatureAverage
         sumAlphaThetaV_ = getProperty<scalar>("sumAlphaThetaV");
         sumAlphaV_ = getProperty<scalar>("sumAlphaV");
         nSamples_ = getProperty<scalar>("nSamples");
+        windowStart_ = getProperty<scalar>("windowStart", -1);
+        readBatchState("ThetaBatches", ThetaBatches_);
 
         Info<< "    " << this->name() << ": restarting with "
             << nSamples_ << " samples, <Theta> = " << ThetaMean() << endl;
+    }
+    else if (stateRequired())
+    {
+        missingState
+        (
+            "entry sumAlphaV of uniform/functionObjects/functionObjectProperties"
+        );
     }
 }
 
@@ -64,13 +75,8 @@ bool Foam::functionObjects::granularTemperatureAverage::read
 }
 
 
-bool Foam::functionObjects::granularTemperatureAverage::execute()
+void Foam::functionObjects::granularTemperatureAverage::sample()
 {
-    if (!sampleNow())
-    {
-        return true;
-    }
-
     const tmp<volScalarField::Internal> talpha
     (
         getField<scalar>(alphaName_, "phase")
@@ -88,6 +94,11 @@ bool Foam::functionObjects::granularTemperatureAverage::execute()
     sumAlphaThetaV_ += sumAlphaThetaV;
     sumAlphaV_ += sumAlphaV;
     nSamples_ += 1;
+    ThetaBatches_.add(sumAlphaThetaV, sumAlphaV);
+    if (windowStart_ < 0)
+    {
+        windowStart_ = time().value();
+    }
 
     const scalar instant =
         sumAlphaV > VSMALL ? sumAlphaThetaV/sumAlphaV : 0;
@@ -98,24 +109,28 @@ bool Foam::functionObjects::granularTemperatureAverage::execute()
     writeSeries
     (
         "Theta.dat",
-        "time Theta_instant Theta_mean",
-        scalarList({instant, ThetaMean()})
+        "time Theta_instant Theta_mean Theta_stdErr nBatches batchSize"
+        " windowStart",
+        scalarList
+        ({
+            instant,
+            ThetaMean(),
+            ThetaBatches_.standardError(),
+            scalar(ThetaBatches_.nBatches()),
+            scalar(ThetaBatches_.batchSize()),
+            windowStart_
+        })
     );
-
-    return true;
 }
 
 
-bool Foam::functionObjects::granularTemperatureAverage::write()
+void Foam::functionObjects::granularTemperatureAverage::writeState()
 {
-    if (stateWriteTime())
-    {
-        setPreciseProperty("sumAlphaThetaV", sumAlphaThetaV_);
-        setPreciseProperty("sumAlphaV", sumAlphaV_);
-        setPreciseProperty("nSamples", nSamples_);
-    }
-
-    return true;
+    setPreciseProperty("sumAlphaThetaV", sumAlphaThetaV_);
+    setPreciseProperty("sumAlphaV", sumAlphaV_);
+    setPreciseProperty("nSamples", nSamples_);
+    setPreciseProperty("windowStart", windowStart_);
+    setPreciseProperty("ThetaBatches", ThetaBatches_.state());
 }
 
 

@@ -22,7 +22,9 @@ Description
         Theta_instant = sum_cells(eps_s Theta V) / sum_cells(eps_s V)
 
     written with the running mean to Theta.dat
-    (\c # time Theta_instant Theta_mean).  All cells count (the eps_s
+    (\c # time Theta_instant Theta_mean Theta_stdErr nBatches batchSize
+    windowStart: the batch-means standard error of the mean, see batchMeans,
+    NaN until two batches are closed, and the time of the first sample).  All cells count (the eps_s
     weight makes the freeboard negligible).
 
     Restart: both running sums and the sample count are kept in the
@@ -49,6 +51,7 @@ SourceFiles
 #define functionObjects_granularTemperatureAverage_H
 
 #include "cohesivePhaseFunctionObject.H"
+#include "batchMeans.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -75,6 +78,12 @@ class granularTemperatureAverage
 
         //- sum_t sum_cells(eps_s V)
         scalar sumAlphaV_;
+
+        //- The mean again, per sample, for its standard error
+        batchMeans ThetaBatches_;
+
+        //- Time of the first sample of the window (restart state)
+        scalar windowStart_;
 
 
 public:
@@ -109,11 +118,14 @@ public:
         //- Read the settings
         virtual bool read(const dictionary& dict);
 
-        //- Sample
-        virtual bool execute();
+        //- Take one sample (execute() calls it inside the window)
+        virtual void sample();
 
-        //- Store the state at write times
-        virtual bool write();
+        //- Store the restart state and rewrite the snapshots (execute()
+        //  calls it at every write time of the case)
+        virtual void writeState();
+
+
 };
 
 

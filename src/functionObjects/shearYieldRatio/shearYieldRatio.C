@@ -93,6 +93,13 @@ Foam::functionObjects::shearYieldRatio::shearYieldRatio
                 << " (nBins changed): starting afresh" << endl;
         }
     }
+    else if (stateRequired())
+    {
+        missingState
+        (
+            "entry counts of uniform/functionObjects/functionObjectProperties"
+        );
+    }
 }
 
 
@@ -131,13 +138,8 @@ bool Foam::functionObjects::shearYieldRatio::read(const dictionary& dict)
 }
 
 
-bool Foam::functionObjects::shearYieldRatio::execute()
+void Foam::functionObjects::shearYieldRatio::sample()
 {
-    if (!sampleNow())
-    {
-        return true;
-    }
-
     const tmp<volScalarField::Internal> talpha
     (
         getField<scalar>(alphaName_, "phase")
@@ -202,20 +204,8 @@ bool Foam::functionObjects::shearYieldRatio::execute()
         "time F_Rtau_lt_1 nSamples",
         scalarList({F(), nSamples_})
     );
-
-    return true;
 }
 
-
-bool Foam::functionObjects::shearYieldRatio::write()
-{
-    if (stateWriteTime())
-    {
-        writeState();
-    }
-
-    return true;
-}
 
 
 bool Foam::functionObjects::shearYieldRatio::end()

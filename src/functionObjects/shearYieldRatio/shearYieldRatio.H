@@ -106,8 +106,6 @@ class shearYieldRatio
         //- Upper edges of the bins (last is inf)
         scalarList upperEdges() const;
 
-        //- Store the state and write RtauCDF.dat
-        void writeState();
 
 
 public:
@@ -142,11 +140,14 @@ public:
         //- Read the settings
         virtual bool read(const dictionary& dict);
 
-        //- Sample
-        virtual bool execute();
+        //- Take one sample (execute() calls it inside the window)
+        virtual void sample();
 
-        //- Store the state and the distribution at write times
-        virtual bool write();
+        //- Store the restart state and rewrite the snapshots (execute()
+        //  calls it at every write time of the case)
+        virtual void writeState();
+
+
 
         //- Write the distribution at the end
         virtual bool end();

@@ -105,13 +105,8 @@ Foam::functionObjects::solidsVelocityVariance::averages() const
 }
 
 
-bool Foam::functionObjects::solidsVelocityVariance::execute()
+void Foam::functionObjects::solidsVelocityVariance::sample()
 {
-    if (!sampleNow())
-    {
-        return true;
-    }
-
     const tmp<volScalarField::Internal> talpha
     (
         getField<scalar>(alphaName_, "phase")
@@ -145,31 +140,9 @@ bool Foam::functionObjects::solidsVelocityVariance::execute()
         "time axial lateral",
         scalarList({avg.first(), avg.second()})
     );
-
-    return true;
 }
 
 
-bool Foam::functionObjects::solidsVelocityVariance::write()
-{
-    if (stateWriteTime())
-    {
-        writeState();
-    }
-
-    return true;
-}
-
-
-bool Foam::functionObjects::solidsVelocityVariance::end()
-{
-    if (postProcess)
-    {
-        writeState();
-    }
-
-    return true;
-}
 
 
 // ************************************************************************* //

@@ -101,8 +101,6 @@ class solidsVelocityVariance
 
     // Private Member Functions
 
-        //- Write the fields and the sample count
-        void writeState();
 
 
 public:
@@ -146,14 +144,14 @@ public:
         //- Read the settings
         virtual bool read(const dictionary& dict);
 
-        //- Sample
-        virtual bool execute();
+        //- Take one sample (execute() calls it inside the window)
+        virtual void sample();
 
-        //- Write the fields at write times
-        virtual bool write();
+        //- Store the restart state and rewrite the snapshots (execute()
+        //  calls it at every write time of the case)
+        virtual void writeState();
 
-        //- Write the fields at the end in postProcess mode
-        virtual bool end();
+
 };
 
 

@@ -1,0 +1,193 @@
+/*---------------------------------------------------------------------------*\
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam authors
+  License: GNU General Public License v3 or later (see COPYING)
+\*---------------------------------------------------------------------------*/
+
+#include "batchMeans.H"
+#include "scalarField.H"
+#include "SubField.H"
+#include "error.H"
+#include "IOstream.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::batchMeans::mergeBatches()
+{
+    const label nMerged = batchNum_.size()/2;
+
+    for (label k = 0; k < nMerged; ++k)
+    {
+        batchNum_[k] = batchNum_[2*k] + batchNum_[2*k + 1];
+        batchDen_[k] = batchDen_[2*k] + batchDen_[2*k + 1];
+    }
+    batchNum_.resize(nMerged);
+    batchDen_.resize(nMerged);
+    batchSize_ *= 2;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::batchMeans::batchMeans(const label maxBatches)
+:
+    maxBatches_(maxBatches),
+    batchSize_(1),
+    nSamples_(0),
+    numSum_(0),
+    denSum_(0),
+    openNum_(0),
+    openDen_(0),
+    openCount_(0),
+    batchNum_(),
+    batchDen_()
+{
+    if (maxBatches_ < 4 || maxBatches_ % 2)
+    {
+        FatalErrorInFunction
+            << "maxBatches = " << maxBatches_ << ": valid is an even number"
+            << " >= 4" << exit(FatalError);
+    }
+}
+
+
+Foam::batchMeans::batchMeans(const dictionary& state)
+:
+    batchMeans(state.get<label>("maxBatches"))
+{
+    batchSize_ = state.get<label>("batchSize");
+    nSamples_ = state.get<label>("nSamples");
+    numSum_ = state.get<scalar>("numSum");
+    denSum_ = state.get<scalar>("denSum");
+    openNum_ = state.get<scalar>("openNum");
+    openDen_ = state.get<scalar>("openDen");
+    openCount_ = state.get<label>("openCount");
+    batchNum_ = state.get<scalarList>("batchNum");
+    batchDen_ = state.get<scalarList>("batchDen");
+
+    if
+    (
+        batchSize_ < 1 || openCount_ < 0 || openCount_ >= batchSize_
+     || batchNum_.size() != batchDen_.size()
+     || batchNum_.size() >= maxBatches_
+    )
+    {
+        FatalIOErrorInFunction(state)
+            << "Inconsistent batch-means state " << state.name()
+            << " (batchSize " << batchSize_ << ", openCount " << openCount_
+            << ", " << batchNum_.size() << " and " << batchDen_.size()
+            << " batches, maxBatches " << maxBatches_ << ")"
+            << exit(FatalIOError);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * //
+
+void Foam::batchMeans::add(const scalar num, const scalar den)
+{
+    numSum_ += num;
+    denSum_ += den;
+    openNum_ += num;
+    openDen_ += den;
+    ++openCount_;
+    ++nSamples_;
+
+    if (openCount_ == batchSize_)
+    {
+        batchNum_.append(openNum_);
+        batchDen_.append(openDen_);
+        openNum_ = 0;
+        openDen_ = 0;
+        openCount_ = 0;
+
+        if (batchNum_.size() == maxBatches_)
+        {
+            mergeBatches();
+        }
+    }
+}
+
+
+Foam::scalar Foam::batchMeans::value() const
+{
+    return mag(denSum_) > VSMALL ? numSum_/denSum_ : 0;
+}
+
+
+Foam::scalar Foam::batchMeans::standardError() const
+{
+    const label K = batchNum_.size();
+    if (K < 2)
+    {
+        return std::numeric_limits<scalar>::quiet_NaN();
+    }
+
+    const scalar N = sum(batchNum_);
+    const scalar D = sum(batchDen_);
+    if (mag(D) < VSMALL)
+    {
+        return 0;
+    }
+
+    const scalar R = N/D;
+    scalar s2 = 0;
+    forAll(batchNum_, k)
+    {
+        s2 += sqr(batchNum_[k] - R*batchDen_[k]);
+    }
+
+    return sqrt(s2/(K*(K - 1)))/(D/K);
+}
+
+
+Foam::scalar Foam::batchMeans::batchCorrelation() const
+{
+    const label K = batchNum_.size();
+    if (K < 3)
+    {
+        return std::numeric_limits<scalar>::quiet_NaN();
+    }
+
+    scalarField r(K);
+    forAll(r, k)
+    {
+        r[k] = mag(batchDen_[k]) > VSMALL ? batchNum_[k]/batchDen_[k] : 0;
+    }
+    r -= average(r);
+
+    const scalar c0 = sum(sqr(r));
+    if (c0 < VSMALL)
+    {
+        return 0;
+    }
+
+    return sum(SubField<scalar>(r, K - 1)*SubField<scalar>(r, K - 1, 1))/c0;
+}
+
+
+Foam::dictionary Foam::batchMeans::state() const
+{
+    // dictionary::add turns a list into tokens through a string at the
+    // default precision: 17 digits, so that a restart continues exactly
+    const unsigned int oldPrecision = IOstream::defaultPrecision(17);
+
+    dictionary d;
+    d.add("maxBatches", maxBatches_);
+    d.add("batchSize", batchSize_);
+    d.add("nSamples", nSamples_);
+    d.add("numSum", numSum_);
+    d.add("denSum", denSum_);
+    d.add("openNum", openNum_);
+    d.add("openDen", openDen_);
+    d.add("openCount", openCount_);
+    d.add("batchNum", scalarList(batchNum_));
+    d.add("batchDen", scalarList(batchDen_));
+
+    IOstream::defaultPrecision(oldPrecision);
+
+    return d;
+}
+
+
+// ************************************************************************* //

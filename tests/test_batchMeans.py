@@ -1,0 +1,18 @@
+"""The batch-means standard error of the statistics (src/functionObjects/
+batchMeans), through its self-checking application Test-batchMeans: AR(1)
+series with a known variance of the mean, the naive error shown too small,
+the ratio estimator against the delta method, bit-identical restarts."""
+
+from __future__ import annotations
+
+from conftest import Runner
+
+
+def test_batch_means_self_checks(foam: Runner) -> None:
+    out = foam(["Test-batchMeans"], check=False)
+    lines = out.stdout.splitlines()
+    checks = [ln for ln in lines if ln.startswith(("PASS", "FAIL"))]
+    print("\n".join(ln for ln in lines if ln.startswith("AR(1)")))
+    assert len(checks) == 7, out.stdout[-2000:]
+    assert all(ln.startswith("PASS") for ln in checks), "\n".join(checks)
+    assert out.returncode == 0
