@@ -38,6 +38,11 @@ Description
     - pPrimeByA is written with the fields and read back on restart, so
       that 0 -> T and 0 -> T/2 -> T give the same result.
 
+    Isothermal beds: PIMPLE { solveEnergy no; } skips the two energy
+    equations; T stays the initial one exactly and the densities follow p
+    at it (createIsothermalState.H says for which equations of state this
+    is exact); default yes, the stock behaviour.
+
     Time step (adjustTimeStep yes): the smallest of the limits of maxCo (the
     stock mixture and relative-velocity Courant number), maxAlphaCo (the
     Courant number of each phase's own flux; default off), maxTensionCo
@@ -109,6 +114,7 @@ int main(int argc, char *argv[])
 
     #include "pUf/createDDtU.H"
     #include "pU/createDDtU.H"
+    #include "createIsothermalState.H"
     #include "createRestartState.H"
 
     divergenceGuard guard(mesh, fluid);
@@ -138,7 +144,7 @@ int main(int argc, char *argv[])
             if (faceMomentum)
             {
                 #include "pUf/UEqns.H"
-                #include "EEqns.H"
+                #include "solveEnergy.H"
                 #include "pUf/pEqn.H"
                 #include "pUf/DDtU.H"
                 #include "limitPhasePressureUf.H"
@@ -146,7 +152,7 @@ int main(int argc, char *argv[])
             else
             {
                 #include "pU/UEqns.H"
-                #include "EEqns.H"
+                #include "solveEnergy.H"
                 #include "pU/pEqn.H"
                 #include "pU/DDtU.H"
                 #include "limitPhasePressureU.H"
