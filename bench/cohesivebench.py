@@ -13,6 +13,12 @@ in the same run (median of --repeats repeats and their spread):
 4. memory: peak resident set of the serial solver processes, per cell.
 5. regime: achieved mean time step and wall time per simulated second at the
    regime points, adjustTimeStep yes as in the tutorial.
+6. throughput: bed-seconds per core-hour on the 2D bed at the study's 4 d_p
+   mesh, from a developed bed: stock twoPhaseEulerFoam and
+   cohesiveTwoPhaseEulerFoam with the tutorial's previous settings
+   (maxDeltaT 1e-4, 3 outer correctors, energy solved) against the
+   tutorial's current defaults, and the projected wall time of a 5 s point
+   and of a 30-point map on 2 cores.
 
 Targets are printed next to the measurements; nothing here asserts them.
 """
@@ -99,14 +105,49 @@ class Mode:
     regime_window: float
     instructions_resolution: str
     instructions_steps: tuple[int, int]
+    throughput_resolution: str
+    throughput_developed: float
+    throughput_window: float
 
 
 FULL = Mode(
-    "full", "coarse", 30, "fine", 20, 10_000_000, "preview", 0.05, "coarse", (3, 6)
+    "full",
+    "coarse",
+    30,
+    "fine",
+    20,
+    10_000_000,
+    "preview",
+    0.05,
+    "coarse",
+    (3, 6),
+    "fine",
+    0.3,
+    0.1,
 )
 QUICK = Mode(
-    "quick", "preview", 20, "preview", 3, 2_000_000, "preview", 0.01, "preview", (1, 2)
+    "quick",
+    "preview",
+    20,
+    "preview",
+    3,
+    2_000_000,
+    "preview",
+    0.01,
+    "preview",
+    (1, 2),
+    "preview",
+    0.05,
+    0.02,
 )
+
+# Throughput: the tutorial's settings before issue 12 (time-step cap,
+# outer correctors, energy equations); the current ones are the tutorial's
+PREVIOUS_SETTINGS = {"maxDeltaT": "1e-4", "nOuterCorrectors": "3", "solveEnergy": "yes"}
+THROUGHPUT_POINT = (960.0, 0.05)  # the tutorial's own point, u = 5 u_mf
+POINT_SECONDS = 5.0
+MAP_POINTS = 30
+MAP_CORES = 2
 
 
 @dataclass
@@ -852,6 +893,156 @@ def section_regime(bench: Bench, mode: Mode, repeats: int, rows: list[Row]) -> N
         )
 
 
+def _set_controls(bench: Bench, case: Path, settings: dict[str, str]) -> None:
+    """maxDeltaT in controlDict, PIMPLE entries in fvSolution (foamDictionary)."""
+    for key, value in settings.items():
+        if key == "maxDeltaT":
+            target, entry = "system/controlDict", key
+        else:
+            target, entry = "system/fvSolution", f"PIMPLE/{key}"
+        bench.run(
+            ["foamDictionary", "-entry", entry, "-set", value, target],
+            case,
+            "log.foamDictionary",
+        )
+
+
+def section_throughput(bench: Bench, mode: Mode, repeats: int, rows: list[Row]) -> None:
+    """6. Bed-seconds per core-hour, previous settings against the defaults."""
+    res = mode.throughput_resolution
+    n_bo, alpha = THROUGHPUT_POINT
+    base = bench.work / "throughput"
+    base.mkdir(parents=True, exist_ok=True)
+    developed = mode.throughput_developed
+    window = mode.throughput_window
+    bench.say(f"throughput: 2D bed, {res} mesh, developing the bed to {developed:g} s")
+    prepared = _copy_reference(base / "prepared", pseudo=False)
+    options = {
+        "resolution": res,
+        "N_Bo": f"{n_bo:g}",
+        "alphaCoh1": f"{alpha:g}",
+        "averageStart": "0",
+        "endTime": f"{developed:g}",
+        "writeInterval": f"{developed:g}",
+    }
+    _write_run_options(prepared, options)
+    bench.run(["blockMesh"], prepared, "log.blockMesh")
+    bench.run(["setFields"], prepared, "log.setFields")
+    bench.run([COHESIVE_SOLVER], prepared, "log.develop")
+    cells = _n_cells(prepared)
+
+    variants = (
+        ("stock, previous settings", STOCK_SOLVER, PREVIOUS_SETTINGS),
+        ("cohesive, previous settings", COHESIVE_SOLVER, PREVIOUS_SETTINGS),
+        ("cohesive, tutorial defaults", COHESIVE_SOLVER, {}),
+    )
+    rates: dict[str, list[float]] = {v[0]: [] for v in variants}
+    dts: dict[str, list[float]] = {v[0]: [] for v in variants}
+    for rep in range(repeats):
+        for label, solver, settings in variants:
+            bench.say(f"throughput: {label}, repeat {rep + 1}/{repeats}")
+            case = base / "run"
+            if case.exists():
+                shutil.rmtree(case)
+            shutil.copytree(prepared, case, ignore=shutil.ignore_patterns("log.*"))
+            _write_run_options(
+                case,
+                {
+                    **options,
+                    "endTime": f"{developed + window:g}",
+                    "writeInterval": f"{window:g}",
+                },
+            )
+            _set_controls(bench, case, settings)
+            bench.run(
+                [
+                    "foamDictionary",
+                    "-entry",
+                    "startFrom",
+                    "-set",
+                    "latestTime",
+                    "system/controlDict",
+                ],
+                case,
+                "log.foamDictionary",
+            )
+            result = bench.run([solver], case, "log.solver", check=False)
+            times = [t for t in result.sim_times() if t > developed]
+            ended = re.search(r"^End\s*$", result.log, re.M) is not None
+            if result.returncode != 0 or not ended or not times:
+                bench.say(f"  FAILED (see {case}/log.solver)")
+                shutil.copy(case / "log.solver", base / f"log.failed.{rep}.{solver}")
+                rates[label].append(math.nan)
+                dts[label].append(math.nan)
+                continue
+            rates[label].append(window / (result.cpu / 3600.0))
+            dts[label].append(window / len(times))
+
+    baseline = variants[0][0]
+    note = (
+        f"N_Bo {n_bo:g}, alphaCoh1 {alpha:g}, u = 5 u_mf, {res} mesh, "
+        f"{developed:g} to {developed + window:g} s from a bed developed with the "
+        "defaults; previous settings: maxDeltaT 1e-4, 3 outer correctors, energy "
+        "solved; process CPU"
+    )
+    for label, _, _ in variants:
+        ratios = [
+            r / b
+            for r, b in zip(rates[label], rates[baseline], strict=True)
+            if math.isfinite(r) and math.isfinite(b)
+        ]
+        rows.append(
+            Row(
+                "throughput",
+                label,
+                "bed-seconds per core-hour",
+                "s/h",
+                cells,
+                rates[label],
+                baseline=baseline,
+                ratios=ratios,
+                target=">= 10 x stock (defaults)" if "defaults" in label else "",
+                notes=note,
+            )
+        )
+        rows.append(
+            Row(
+                "throughput",
+                label,
+                "mean time step",
+                "s",
+                cells,
+                dts[label],
+                notes=note,
+            )
+        )
+        point_h = [POINT_SECONDS / r for r in rates[label]]
+        rows.append(
+            Row(
+                "throughput",
+                label,
+                f"projected {POINT_SECONDS:g} s point on 1 core",
+                "h",
+                cells,
+                point_h,
+                target="<= 1/3 h (defaults, 4 d_p)" if "defaults" in label else "",
+                notes=note,
+            )
+        )
+        rows.append(
+            Row(
+                "throughput",
+                label,
+                f"projected {MAP_POINTS}-point map on {MAP_CORES} cores",
+                "h",
+                cells,
+                [h * MAP_POINTS / MAP_CORES for h in point_h],
+                target="<= 6 h (defaults, 4 d_p)" if "defaults" in label else "",
+                notes=note + "; points concurrent, one per core",
+            )
+        )
+
+
 # ---------------------------------------------------------------------------
 # Output
 
@@ -895,7 +1086,7 @@ def _git_commit() -> str:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    sections = ("step", "instructions", "scaling", "lambertW", "regime")
+    sections = ("step", "instructions", "scaling", "lambertW", "regime", "throughput")
     parser = argparse.ArgumentParser(
         prog="bench/run",
         description="cohesiveFoam benchmarks: prints a table and writes "
@@ -970,6 +1161,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             section_lambertw(bench, mode, args.repeats, rows)
         if "regime" in args.only:
             section_regime(bench, mode, args.repeats, rows)
+        if "throughput" in args.only:
+            section_throughput(bench, mode, args.repeats, rows)
     finally:
         if tmp is not None:
             tmp.cleanup()

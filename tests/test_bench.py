@@ -15,7 +15,15 @@ from pathlib import Path
 import pytest
 
 TOP = Path(__file__).resolve().parent.parent
-SECTIONS = ("step", "instructions", "scaling", "lambertW", "memory", "regime")
+SECTIONS = (
+    "step",
+    "instructions",
+    "scaling",
+    "lambertW",
+    "memory",
+    "regime",
+    "throughput",
+)
 
 
 @pytest.mark.slow
@@ -66,7 +74,17 @@ def test_bench_quick(tmp_path: Path) -> None:
         ("memory", "peak RSS per cell"),
         ("regime", "mean time step"),
         ("regime", "wall per simulated second"),
+        ("throughput", "bed-seconds per core-hour"),
+        ("throughput", "projected 30-point map on 2 cores"),
     ):
         assert wanted in metrics, f"missing {wanted}"
     cases = {r["case"] for r in rows if r["section"] == "step"}
     assert len(cases) == 4, cases
+    # throughput: three variants, the ratio of the stock baseline to itself 1
+    throughput = {
+        r["case"]: r
+        for r in rows
+        if (r["section"], r["metric"]) == ("throughput", "bed-seconds per core-hour")
+    }
+    assert len(throughput) == 3, throughput.keys()
+    assert float(throughput["stock, previous settings"]["ratio"]) == 1.0
