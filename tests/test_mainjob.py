@@ -309,8 +309,8 @@ def _tree(directory: Path) -> dict[str, float]:
     [
         (["-bogus"], "unknown option -bogus"),
         (["-endTime"], "-endTime needs a value"),
-        (["-endTime", "soon"], "-endTime needs a positive number"),
-        (["-endTime", "0.1", "-averageStart", "0.2"], "-averageStart must be"),
+        (["-endTime", "soon"], "-endTime 'soon': must be a number"),
+        (["-endTime", "0.1", "-averageStart", "0.2"], "-averageStart '0.2': must be"),
     ],
 )
 def test_main_job_rejects_bad_options(args: list[str], message: str) -> None:

@@ -73,7 +73,7 @@ def run(
     return subprocess.run(
         [str(a) for a in argv],
         cwd=cwd,
-        env=env if env is not None else os.environ.copy(),
+        env={**(env if env is not None else os.environ), "PWD": str(cwd)},
         capture_output=True,
         text=True,
         timeout=timeout,
@@ -408,9 +408,13 @@ def test_resolutions_are_those_of_meshParameters(checkout: Path) -> None:
     )
     assert ours.returncode == 0, ours.stderr
     theirs = run(
-        ["foamDictionary", "-entry", "resolutions", "-keywords", mesh], checkout, env
+        ["foamDictionary", "-case", mesh.parent.parent, "-entry", "resolutions"]
+        + ["-keywords", mesh],
+        checkout,
+        env,
     )
-    assert ours.stdout.split() == theirs.stdout.split()
+    assert theirs.returncode == 0, theirs.stderr
+    assert ours.stdout.split() == theirs.stdout.split(), theirs.stdout
     assert sorted(ours.stdout.split()) == sorted(RESOLUTIONS)
 
 
@@ -435,7 +439,7 @@ def test_tutorial_allclean_keeps_the_users_files(checkout: Path) -> None:
         ["sh", "-c", '. "$1"; copyReferenceCase 0.orig $sharedConstant', "sh"]
         + [str(tutorial(checkout, "common") / "RunFunctions")],
         cwd=case,
-        env={**env, "PWD": str(case)},
+        env=env,
     )
     assert copy.returncode == 0, copy.stderr
     assert (case / "0" / MARKER).is_file() and (case / "constant" / MARKER).is_file()
