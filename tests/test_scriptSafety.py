@@ -467,3 +467,65 @@ def test_short_parallel_run_writes_its_end_time(checkout: Path) -> None:
     assert (case / "0.01" / "alpha.particles").is_file()
     log = (case / "log.reconstructPar").read_text()
     assert re.search(r"^Time = 0\.01$", log, re.MULTILINE), log[-2000:]
+
+
+@pytest.mark.parametrize("args", [["--chek"], ["--check", "extra"], ["-check"]])
+def test_setup_refuses_unknown_options(args: list[str]) -> None:
+    """A mistyped --check used to run the whole setup (apt-get, builds)."""
+    proc = run([TOP / "etc/setup", *args], cwd=TOP, timeout=60)
+    one_line_error(proc, "unknown option", args[0])
+    assert "installing" not in proc.stdout
+
+
+def fake_solver(directory: Path) -> None:
+    """An environment whose cohesiveTwoPhaseEulerFoam writes the end time
+    of the case's controlDict and exits: the scripts' steps around the
+    solver without its cost."""
+    directory.mkdir(parents=True, exist_ok=True)
+    solver = directory / "cohesiveTwoPhaseEulerFoam"
+    solver.write_text(
+        "#!/bin/sh\n"
+        'echo "$0 $*"\n'
+        '[ "${1:-}" = -parallel ] && { echo parallel; exit 3; }\n'
+        "t=$(foamDictionary -entry endTime -value system/controlDict) || exit 1\n"
+        'mkdir -p "$t" && cp 0/alpha.particles "$t"/ && echo End\n'
+    )
+    solver.chmod(0o755)
+
+
+def test_np_one_runs_serially(checkout: Path, tmp_path: Path) -> None:
+    """-np 1: no decomposePar, no mpirun; the end time is written."""
+    case = tutorial(checkout, "liBedPseudo2D")
+    env = bashrc_env(checkout)
+    fake_solver(tmp_path / "bin")
+    env["PATH"] = f"{tmp_path / 'bin'}:{env['PATH']}"
+    proc = run(
+        ["./Allrun", "-np", "1", "-endTime", "0.002", "-resolution", "umf"],
+        cwd=case,
+        env=env,
+    )
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    assert not (case / "log.decomposePar").exists()
+    assert not list(case.glob("processor*"))
+    assert "parallel" not in (case / "log.cohesiveTwoPhaseEulerFoam").read_text()
+    assert (case / "0.002" / "alpha.particles").is_file()
+    # -endTime alone: at most a fifth of it between writes, and it divides
+    options = (case / "system/runOptions").read_text()
+    assert "writeInterval 0.0004;" in options, options
+
+
+def test_allwmake_marks_platforms(checkout: Path) -> None:
+    """The build directory carries the marker Allclean needs (the copy has
+    no sources: Allwmake checks the setup and builds nothing)."""
+    (checkout / "platforms" / MARKER).unlink()
+    proc = run([checkout / "Allwmake"], cwd=checkout, env=bashrc_env(checkout))
+    assert proc.returncode == 0, proc.stderr
+    assert (checkout / "platforms" / MARKER).is_file()
+
+
+@pytest.mark.parametrize("args", [["-x"], ["-all", "-x"], ["all"]])
+def test_allclean_refuses_unknown_options(checkout: Path, args: list[str]) -> None:
+    mark(checkout / "run" / "liBed2D")
+    proc = run([checkout / "Allclean", *args], cwd=checkout)
+    one_line_error(proc, "unknown option")
+    assert (checkout / "run" / "liBed2D").is_dir()
