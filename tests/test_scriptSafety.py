@@ -529,3 +529,23 @@ def test_allclean_refuses_unknown_options(checkout: Path, args: list[str]) -> No
     proc = run([checkout / "Allclean", *args], cwd=checkout)
     one_line_error(proc, "unknown option")
     assert (checkout / "run" / "liBed2D").is_dir()
+
+
+def test_bad_subdomain_count_never_reaches_decomposePar(
+    checkout: Path, tmp_path: Path
+) -> None:
+    """numberOfSubdomains 0 set after the run options (by hand): the count
+    decomposePar would read is checked first (decomposePar crashes on it)."""
+    case = tutorial(checkout, "liBedPseudo2D")
+    decompose = case / "system/decomposeParDict"
+    decompose.write_text(decompose.read_text() + "\nnumberOfSubdomains 0;\n")
+    env = bashrc_env(checkout)
+    fake_solver(tmp_path / "bin")
+    env["PATH"] = f"{tmp_path / 'bin'}:{env['PATH']}"
+    proc = run(
+        ["./Allrun", "-np", "2", "-endTime", "0.002", "-resolution", "umf"],
+        cwd=case,
+        env=env,
+    )
+    one_line_error(proc, "numberOfSubdomains", "'0'", str(decompose))
+    assert not (case / "log.decomposePar").exists()
