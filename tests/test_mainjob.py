@@ -392,8 +392,11 @@ def test_main_job(tmp_path: Path) -> None:
         "bubblelessExpansion",
         "stationary",
     )
-    assert 0.0 <= float(summary["F(R_tau < 1)"]) <= 1.0
-    assert 0.3 < float(summary["bed eps_s"]) < 0.65
+    assert 0.0 <= float(summary["F(R_tau < 1)"].split()[0]) <= 1.0
+    assert 0.3 < float(summary["bed eps_s"].split()[0]) < 0.65
+    # The decider's averages come with their standard errors and window
+    assert "averaging window" in summary, out[-2000:]
+    assert "±" in summary["F(R_tau < 1)"], summary["F(R_tau < 1)"]
     wall = float(summary["wall time"].split()[0])
     assert 0 < wall < elapsed
     assert str(case / "pictures") in summary["pictures"]

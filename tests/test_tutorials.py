@@ -27,7 +27,7 @@ H0, ALPHA_BED, RHO_S = 0.06, 0.58, 1500.0
 U_MF_STUDY, U_BY_UMF = 1.73e-2, 5.0
 RHO_G, MU_G = 1.188, 1.79e-5
 
-# A few time steps: the first is 1e-5 s, they grow to maxDeltaT = 1e-4 s
+# A few time steps: the first is 1e-5 s, they grow by 1.2 per step
 SHORT = "0.001"
 SHORT_PARALLEL = "0.0005"
 
