@@ -8,6 +8,7 @@ that nothing here needs OpenFOAM and everything is fast.
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import io
 import json
@@ -24,7 +25,16 @@ import numpy as np
 import pytest
 from foamlib import FoamFile
 
-from cohesivefoam import analysis, outputs, plots, regimes, runner, study, summary
+from cohesivefoam import (
+    analysis,
+    outputs,
+    plots,
+    procs,
+    regimes,
+    runner,
+    study,
+    summary,
+)
 from cohesivefoam.cli import main
 from cohesivefoam.regimes import Evidence, Thresholds, classify
 
@@ -572,7 +582,7 @@ def test_interrupt_and_resume(tmp_path: Path) -> None:
     def mid_sweep() -> bool:
         if not manifest_path.is_file():
             return False
-        points = json.loads(manifest_path.read_text())["points"]
+        points = study.load_manifest(study_dir)["points"]
         done = [n for n, p in points.items() if p.get("status") == "done"]
         running = [n for n, p in points.items() if p.get("status") == "running"]
         partial = [
@@ -973,3 +983,599 @@ def test_end_time_that_is_no_write_time_is_done_from_the_log(tmp_path: Path) -> 
     log.write_text("Time = 0.9\n\nTime = 1\n\nExecutionTime = 1 s\n\n")
     (case / study.DONE_MARKER).unlink()
     assert r.evaluate(case, 0, ["log.Allrun"])[0] == "failed"  # no End line
+
+
+# ---------------------------------------------------------------------------
+# Study-tool integrity (issue 14, item 4; resume of item 3)
+
+
+def regime_map(
+    tmp_path: Path,
+    *extra: str,
+    nbo: str = "48",
+    template: Path = TEMPLATE,
+    study_dir: str = "regimeMap",
+    env_extra: dict[str, str] | None = None,
+    step_sleep: float = 0.0,
+) -> subprocess.CompletedProcess[str]:
+    env = fake_env(step_sleep)
+    env.update(env_extra or {})
+    return subprocess.run(
+        [
+            str(COHESIVEFOAM),
+            "regime-map",
+            "--nbo",
+            nbo,
+            "--alpha-coh1",
+            "0.01",
+            "--template",
+            str(template),
+            "--study-dir",
+            study_dir,
+            "--progress",
+            "plain",
+            *extra,
+        ],
+        cwd=tmp_path,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+    )
+
+
+def one_line_error(proc: subprocess.CompletedProcess[str], *words: str) -> None:
+    """Exit status 2, one line on stderr naming the words, no traceback."""
+    assert proc.returncode == 2, proc.stdout + proc.stderr
+    assert "Traceback" not in proc.stderr, proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("cohesivefoam: error:"), lines
+    for word in words:
+        assert word in lines[0], lines[0]
+
+
+def test_parameters_file_outside_the_template_is_never_written(
+    tmp_path: Path,
+) -> None:
+    outside = tmp_path / "mine/cohesionParameters"
+    outside.parent.mkdir()
+    shutil.copy(TEMPLATE / study.PARAMETERS_FILE, outside)
+    before = outside.read_bytes()
+    # an absolute --parameters-file outside the template: refused up front
+    proc = regime_map(tmp_path, "--parameters-file", str(outside), nbo="48,3840")
+    one_line_error(proc, "--parameters-file", str(outside), "not inside the template")
+    assert outside.read_bytes() == before
+    assert not (tmp_path / "regimeMap").exists()
+    # a template whose parameters file links outside: each point gets a copy
+    template = tmp_path / "linked"
+    shutil.copytree(TEMPLATE, template)
+    (template / study.PARAMETERS_FILE).unlink()
+    (template / study.PARAMETERS_FILE).symlink_to(outside)
+    proc = regime_map(tmp_path, "--end-time", "0.25", nbo="48,3840", template=template)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert outside.read_bytes() == before  # never written back
+    for nbo in (48, 3840):
+        case = tmp_path / f"regimeMap/NBo{nbo}_aCoh0.01_u5"
+        params = case / study.PARAMETERS_FILE
+        assert not params.is_symlink()
+        assert FoamFile(params)["N_Bo"] == nbo
+        # the label matches what ran
+        assert f"N_Bo {nbo} " in (case / "log.fakeCohesiveFoam").read_text()
+
+
+def test_point_names_are_exact_and_collisions_refused(tmp_path: Path) -> None:
+    points = study.make_points([960, 960.0001], [0.05], [5])
+    assert [p.name for p in points] == [
+        "NBo960_aCoh0.05_u5",
+        "NBo960.0001_aCoh0.05_u5",
+    ]
+    with pytest.raises(study.StudyError, match="would share the name"):
+        study.make_points([0.1 + 0.2, 0.3], [0.05], [5])
+    proc = regime_map(tmp_path, "--end-time", "0.25", nbo="960,960.0001")
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    rows = read_csv(tmp_path / "regimeMap/regime-map.csv")
+    assert sorted(rows) == ["NBo960.0001_aCoh0.01_u5", "NBo960_aCoh0.01_u5"]
+    assert {r["N_Bo"] for r in rows.values()} == {"960", "960.0001"}
+    case = tmp_path / "regimeMap/NBo960.0001_aCoh0.01_u5"
+    assert FoamFile(case / study.PARAMETERS_FILE)["N_Bo"] == 960.0001
+
+
+def _start_slow(tmp_path: Path, *extra: str) -> subprocess.Popen[str]:
+    """A one-point study to t = 5 at 0.1 s per step (100 steps)."""
+    return subprocess.Popen(
+        [
+            str(COHESIVEFOAM),
+            "regime-map",
+            "--nbo",
+            "48",
+            "--alpha-coh1",
+            "0.01",
+            "--template",
+            str(TEMPLATE),
+            "--progress",
+            "plain",
+            "--end-time",
+            "5",
+            *extra,
+        ],
+        cwd=tmp_path,
+        env=fake_env(0.1),
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+
+
+def _pid_alive(pid: int) -> bool:
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return False
+    return state != "Z"
+
+
+def test_a_second_tool_on_the_same_study_is_refused(tmp_path: Path) -> None:
+    first = _start_slow(tmp_path)
+    case = tmp_path / "regimeMap/NBo48_aCoh0.01_u5"
+    try:
+        _wait_for(lambda: (case / "fake-pid").is_file(), timeout=60)
+        second = regime_map(tmp_path)
+        one_line_error(second, f"PID {first.pid}", "in use")
+        assert fake_runs(case) == ["start 0"]  # no second solver in the case
+    finally:
+        first.send_signal(signal.SIGINT)
+        first.communicate(timeout=60)
+    assert first.returncode == 130
+    # the lock went with its owner: the study continues
+    again = regime_map(tmp_path, "--end-time", "0.25")
+    assert again.returncode == 0, again.stdout + again.stderr
+    assert "done earlier" in again.stdout or "resumed" in again.stdout
+
+
+def test_solvers_of_a_killed_tool_are_ended_and_the_state_corrected(
+    tmp_path: Path,
+) -> None:
+    tool = _start_slow(tmp_path)
+    study_dir = tmp_path / "regimeMap"
+    case = study_dir / "NBo48_aCoh0.01_u5"
+    try:
+        _wait_for(lambda: (case / "fake-pid").is_file(), timeout=60)
+        _wait_for(lambda: (outputs.latest_time(case) or 0) >= 0.25, timeout=60)
+    finally:
+        tool.kill()  # SIGKILL: no clean-up at all
+        tool.communicate(timeout=60)
+    orphan = int((case / "fake-pid").read_text())
+    assert _pid_alive(orphan)  # left running by the killed tool
+    assert study.load_manifest(study_dir)["points"][case.name]["status"] == "running"
+    try:
+        again = regime_map(tmp_path, "--end-time", "5", step_sleep=0.0)
+    finally:
+        with contextlib.suppress(ProcessLookupError):
+            os.kill(orphan, signal.SIGKILL)
+    assert again.returncode == 0, again.stdout + again.stderr
+    ended = [ln for ln in again.stdout.splitlines() if "killed cohesivefoam" in ln]
+    assert len(ended) == 1 and str(orphan) in ended[0].split("PID", 1)[1]
+    assert not _pid_alive(orphan)
+    runs = fake_runs(case)
+    assert runs[0] == "start 0" and len(runs) == 2  # one solver at a time
+    assert "resumed from t = " in again.stdout
+    assert read_csv(study_dir / "regime-map.csv")[case.name]["status"] == "done"
+    manifest = json.loads((study_dir / "study.json").read_text())
+    assert manifest["points"][case.name]["status"] == "done"
+    assert not (study_dir / procs.LOCK_FILE).exists()
+
+
+def _partial_time(case: Path, name: str) -> None:
+    """A time directory cut during its write: fields, no uniform/time."""
+    (case / name).mkdir()
+    (case / name / "alpha.particles").write_text("cut")
+
+
+def test_resume_from_the_newest_complete_time(tmp_path: Path) -> None:
+    proc = regime_map(tmp_path, "--end-time", "0.5")
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    case = tmp_path / "regimeMap/NBo48_aCoh0.01_u5"
+    _partial_time(case, "0.75")
+    assert [n for n, _ in study.incomplete_times(case)] == ["0.75"]
+    again = regime_map(tmp_path, "--end-time", "1")
+    assert again.returncode == 0, again.stdout + again.stderr
+    assert "incomplete time 0.75 (no uniform/time)" in again.stdout
+    assert fake_runs(case) == ["start 0", "start 0.5"]
+    # moved aside, not deleted
+    assert (case / "incomplete-times/0.75/alpha.particles").read_text() == "cut"
+    assert outputs.time_directories(case) == [0, 0.25, 0.5, 0.75, 1]
+    # a partial *end* time does not pass for a finished run either
+    (case / study.DONE_MARKER).unlink()
+    (case / "1/uniform/time").unlink()
+    third = regime_map(tmp_path, "--end-time", "1")
+    assert third.returncode == 0, third.stdout + third.stderr
+    assert fake_runs(case)[-1] == "start 0.75"
+    assert (case / "incomplete-times/1/alpha.particles").is_file()
+
+
+def test_retry_failed_after_a_partial_write(tmp_path: Path) -> None:
+    proc = regime_map(tmp_path, "--end-time", "0.5")
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    study_dir = tmp_path / "regimeMap"
+    case = study_dir / "NBo48_aCoh0.01_u5"
+    _partial_time(case, "0.75")
+    # the point failed when the disk filled up during the write of 0.75
+    manifest = json.loads((study_dir / "study.json").read_text())
+    manifest["points"][case.name]["status"] = "failed"
+    (study_dir / "study.json").write_text(json.dumps(manifest))
+    kept = regime_map(tmp_path, "--end-time", "1")
+    assert kept.returncode == 1 and "failed earlier" in kept.stdout
+    retry = regime_map(tmp_path, "--end-time", "1", "--retry-failed")
+    assert retry.returncode == 0, retry.stdout + retry.stderr
+    assert fake_runs(case) == ["start 0", "start 0.5"]
+    assert read_csv(study_dir / "regime-map.csv")[case.name]["status"] == "done"
+
+
+DRIFT = {"FAKE_F_DRIFT": "0.5", "FAKE_REGIME_DAT": "1"}
+
+
+def _verdict(tmp_path: Path, study_dir: str) -> dict[str, object]:
+    data = json.loads((tmp_path / study_dir / "regime-map.json").read_text())
+    return {p["name"]: p for p in data["points"]}["NBo3840_aCoh0.01_u5"]
+
+
+def test_verdict_covers_the_whole_window_after_a_resume(tmp_path: Path) -> None:
+    """The fake's running F drifts, so a window that lost its start shows."""
+    ref = regime_map(
+        tmp_path, "--end-time", "1", nbo="3840", study_dir="ref", env_extra=DRIFT
+    )
+    assert ref.returncode == 0, ref.stdout + ref.stderr
+    whole = _verdict(tmp_path, "ref")
+    assert whole["regime_source"] == "regime.dat"
+    first = regime_map(
+        tmp_path, "--end-time", "0.5", nbo="3840", study_dir="cut", env_extra=DRIFT
+    )
+    assert first.returncode == 0, first.stdout + first.stderr
+    case = tmp_path / "cut/NBo3840_aCoh0.01_u5"
+    # killed after the fields of 0.5 were written, before the function
+    # objects' state was (OpenFOAM writes it after the fields)
+    (case / "0.5/uniform/functionObjects/functionObjectProperties").unlink()
+    again = regime_map(
+        tmp_path, "--end-time", "1", nbo="3840", study_dir="cut", env_extra=DRIFT
+    )
+    assert again.returncode == 0, again.stdout + again.stderr
+    assert fake_runs(case) == ["start 0", "start 0.25"]  # restarted with state
+    resumed = _verdict(tmp_path, "cut")
+    assert resumed["regime_source"] == "regime.dat"
+    assert resumed["F_Rtau_lt_1"] == pytest.approx(whole["F_Rtau_lt_1"], rel=1e-9)
+
+
+def test_lost_function_object_state_is_joined_not_trusted(tmp_path: Path) -> None:
+    ref = regime_map(
+        tmp_path, "--end-time", "1", nbo="3840", study_dir="ref", env_extra=DRIFT
+    )
+    assert ref.returncode == 0, ref.stdout + ref.stderr
+    whole = _verdict(tmp_path, "ref")["F_Rtau_lt_1"]
+    first = regime_map(
+        tmp_path, "--end-time", "0.5", nbo="3840", study_dir="cut", env_extra=DRIFT
+    )
+    assert first.returncode == 0
+    case = tmp_path / "cut/NBo3840_aCoh0.01_u5"
+    for t in ("0.25", "0.5"):  # no state anywhere: the statistics restart
+        (case / t / "uniform/functionObjects/functionObjectProperties").unlink()
+    again = regime_map(
+        tmp_path, "--end-time", "1", nbo="3840", study_dir="cut", env_extra=DRIFT
+    )
+    assert again.returncode == 0, again.stdout + again.stderr
+    assert fake_runs(case) == ["start 0", "start 0.5"]
+    row = _verdict(tmp_path, "cut")
+    # regime.dat's last line covers 0.5 to 1 only: not the verdict
+    assert row["regime_source"] == "classifier"
+    assert any("restarted its statistics at t = 0.5" in w for w in row["warnings"])
+    assert row["F_Rtau_lt_1"] == pytest.approx(whole, rel=1e-9)
+    assert "restarted its statistics" in again.stderr
+
+
+def test_regime_map_csv_lists_every_point_of_the_study(tmp_path: Path) -> None:
+    proc = regime_map(tmp_path, "--end-time", "0.25", nbo="48,3840")
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    subset = regime_map(tmp_path, "--end-time", "0.25", nbo="3840")
+    assert subset.returncode == 0, subset.stdout + subset.stderr
+    rows = read_csv(tmp_path / "regimeMap/regime-map.csv")
+    assert sorted(rows) == ["NBo3840_aCoh0.01_u5", "NBo48_aCoh0.01_u5"]
+    assert {r["status"] for r in rows.values()} == {"done"}
+    data = json.loads((tmp_path / "regimeMap/regime-map.json").read_text())
+    assert len(data["points"]) == 2
+
+
+def test_shorter_end_time_reports_the_shorter_window(tmp_path: Path) -> None:
+    long = regime_map(
+        tmp_path, "--end-time", "1", nbo="3840", study_dir="s", env_extra=DRIFT
+    )
+    assert long.returncode == 0, long.stdout + long.stderr
+    case = tmp_path / "s/NBo3840_aCoh0.01_u5"
+    series = outputs.read_series(case, "F.dat")
+    assert series is not None
+    at_half = dict(
+        zip(series.column("time"), series.column("F_Rtau_lt_1"), strict=True)
+    )
+    short = regime_map(
+        tmp_path, "--end-time", "0.5", nbo="3840", study_dir="s", env_extra=DRIFT
+    )
+    assert short.returncode == 0, short.stdout + short.stderr
+    row = _verdict(tmp_path, "s")
+    assert (row["end_time"], row["latest_time"]) == (0.5, 1)
+    assert row["F_Rtau_lt_1"] == pytest.approx(at_half[0.5], rel=1e-9)
+    assert any("ran to t = 1" in w for w in row["warnings"])
+    csv_row = read_csv(tmp_path / "s/regime-map.csv")["NBo3840_aCoh0.01_u5"]
+    assert (csv_row["end_time"], csv_row["latest_time"]) == ("0.5", "1")
+
+
+@pytest.mark.parametrize(
+    ("args", "words"),
+    [
+        (["--end-time", "-1"], ["--end-time -1", "valid is"]),
+        (["--end-time", "0"], ["--end-time 0", "after the template's startTime 0"]),
+        (["--end-time", "nan"], ["--end-time nan", "finite"]),
+        (["--end-time", "inf"], ["--end-time inf", "finite"]),
+        (["--f-clustering", "nan"], ["--f-clustering", "valid is [0, 1]"]),
+        (["--f-yield", "-3"], ["--f-yield", "valid is [0, 1]"]),
+        (["--f-clustering", "0.99"], ["--f-clustering", "f_clustering <= f_yield"]),
+        (["--still-speed", "-1"], ["--still-speed", "valid is >= 0"]),
+        (["--average-from", "-0.1"], ["--average-from -0.1", "valid is 0 <= T"]),
+        (["--end-time", "0.5", "--average-from", "0.5"], ["--average-from 0.5"]),
+        (["--ranks-per-point", "3", "--cores", "2"], ["--ranks-per-point 3", "1 to"]),
+        (["--ranks-per-point", "2", "--cores", "2"], ["cannot run a point decomposed"]),
+    ],
+)
+def test_bad_study_options_are_refused_before_anything_is_written(
+    tmp_path: Path, args: list[str], words: list[str]
+) -> None:
+    one_line_error(regime_map(tmp_path, *args), *words)
+    assert not (tmp_path / "regimeMap").exists()
+
+
+def test_end_time_before_the_averaging_start_is_refused(tmp_path: Path) -> None:
+    template = tmp_path / "tpl"
+    shutil.copytree(TEMPLATE, template)
+    (template / "system/cohesiveStatistics").write_text(
+        "averageStart 0.5;\nfluidizationRegime\n{\n    timeStart $averageStart;\n}\n"
+    )
+    assert study.averaging_start(template) == 0.5
+    assert study.averaging_start(study.DEFAULT_TEMPLATE) == 0.2
+    proc = regime_map(tmp_path, "--end-time", "0.5", template=template)
+    one_line_error(proc, "--end-time 0.5", "averaging start 0.5")
+    assert not (tmp_path / "regimeMap").exists()
+
+
+def test_study_dir_inside_the_template_or_with_spaces_is_refused(
+    tmp_path: Path,
+) -> None:
+    template = tmp_path / "tpl"
+    shutil.copytree(TEMPLATE, template)
+    proc = regime_map(tmp_path, template=template, study_dir="tpl/study")
+    one_line_error(proc, "inside the template")
+    assert not (template / "study").exists()
+    proc = regime_map(tmp_path, template=template, study_dir="my study")
+    one_line_error(proc, "my study", "' '")
+    assert not (tmp_path / "my study").exists()
+
+
+def test_manifest_writes_are_o1_per_point(tmp_path: Path) -> None:
+    m = study.Manifest(tmp_path, {"template": "t"})
+    m.save()
+    inode = (tmp_path / study.MANIFEST).stat().st_ino
+    sizes = []
+    for k in range(2000):
+        m.update(f"p{k}", status="pending", message="")
+        sizes.append((tmp_path / study.JOURNAL).stat().st_size)
+    m.close()
+    # study.json is not rewritten; each change adds one short journal line
+    assert (tmp_path / study.MANIFEST).stat().st_ino == inode
+    steps = np.diff(sizes)
+    assert steps.max() < 120 and steps.max() - steps.min() <= 4
+    back = study.load_manifest(tmp_path)["points"]
+    assert len(back) == 2000 and back["p1999"]["status"] == "pending"
+    # a line cut by a crash is skipped, the rest kept
+    with (tmp_path / study.JOURNAL).open("a") as f:
+        f.write('{"name": "p0", "fields": {"status": "do')
+    assert study.load_manifest(tmp_path)["points"]["p0"]["status"] == "pending"
+    m.save()  # compaction: everything in study.json, no journal
+    assert not (tmp_path / study.JOURNAL).exists()
+    assert len(json.loads((tmp_path / study.MANIFEST).read_text())["points"]) == 2000
+
+
+def test_result_files_respect_the_umask(tmp_path: Path) -> None:
+    env_umask = os.umask(0o022)
+    try:
+        proc = regime_map(tmp_path, "--end-time", "0.25")
+    finally:
+        os.umask(env_umask)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    study_dir = tmp_path / "regimeMap"
+    for path in (
+        study_dir / "regime-map.csv",
+        study_dir / "regime-map.json",
+        study_dir / "study.json",
+        study_dir / "NBo48_aCoh0.01_u5" / study.DONE_MARKER,
+    ):
+        assert path.stat().st_mode & 0o777 == 0o644, path
+
+
+def test_unwritable_outputs_are_one_line_errors(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # a study directory where nothing can be created (sysfs refuses even root)
+    one_line_error(regime_map(tmp_path, study_dir="/sys/cohesivefoam-test"), "/sys")
+    # a --out under a file: refused before the case is read
+    (tmp_path / "file").write_text("")
+    proc = subprocess.run(
+        [
+            str(COHESIVEFOAM),
+            "pictures",
+            str(TEMPLATE),
+            "--out",
+            str(tmp_path / "file/x"),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+    )
+    one_line_error(proc, "--out", f"{tmp_path / 'file'} is not a directory")
+    # a full disk while the plots are saved
+    study_dir = _plot_study(tmp_path)
+
+    def full(*_args: object, **_kwargs: object) -> None:
+        raise OSError(28, "No space left on device", str(study_dir / "plots"))
+
+    monkeypatch.setattr(plots.Figure, "savefig", full)
+    assert main(["plot", str(study_dir)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [f"cohesivefoam: error: No space left on device: {study_dir}/plots"]
+
+
+def test_binary_regime_dat_and_corrupt_rows_are_reported(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    case = _synthetic_case(
+        tmp_path, _rtau_samples(0.9), np.full(100, 0.5), (0.45, 0.55, 0.02, 0.1)
+    )
+    regime = case / "postProcessing/fluidizationRegime/0/regime.dat"
+    regime.parent.mkdir(parents=True)
+    regime.write_bytes(b"\x00\xff\xfe binary \x00\x01")
+    _write(
+        case / "postProcessing/shearYieldRatio/0/F.dat",
+        "time F_Rtau_lt_1 nSamples",
+        ["0.1 0.9 10", "0.2 0.9", "0.3 0.9 x", "0.4 0.9 10", "0.5 0."],
+    )
+    f_dat = case / "postProcessing/shearYieldRatio/0/F.dat"
+    f_dat.write_text(f_dat.read_text().rstrip("\n"))  # the last row being written
+    assert main(["summary", str(case)]) == 0
+    out = capsys.readouterr().out
+    assert "regime.dat" in out and "binary data" in out
+    assert f"2 corrupt rows skipped in {f_dat} (lines 3, 4)" in out
+    r = analysis.analyse_case(case)
+    assert r.F_Rtau_lt_1 == pytest.approx(0.9)
+
+
+def test_rebase_cumulative_joins_segments_with_lost_state(tmp_path: Path) -> None:
+    d = tmp_path / "postProcessing/shearYieldRatio"
+    # samples 0.2 (x2), 0.4 (x2) | restart at 0.2 lost the state: 0.6, 0.6
+    _write(
+        d / "0/F.dat",
+        "time F_Rtau_lt_1 nSamples",
+        ["0.1 0.2 1", "0.2 0.2 2", "0.3 0.2667 3"],
+    )
+    _write(d / "0.2/F.dat", "time F_Rtau_lt_1 nSamples", ["0.3 0.6 1", "0.4 0.6 2"])
+    table = outputs.read_series(tmp_path, "F.dat")
+    assert table is not None
+    joined = outputs.rebase_cumulative(table, "F_Rtau_lt_1", "nSamples")
+    assert list(joined.column("nSamples")) == [1, 2, 3, 4]
+    assert joined.column("F_Rtau_lt_1")[-1] == pytest.approx((0.4 + 1.2) / 4)
+    assert joined.notes and "restarted its statistics at t = 0.2" in joined.notes[0]
+    # restored state: nothing to join
+    _write(d / "0.2/F.dat", "time F_Rtau_lt_1 nSamples", ["0.3 0.3 3", "0.4 0.4 4"])
+    table = outputs.read_series(tmp_path, "F.dat")
+    assert table is not None
+    same = outputs.rebase_cumulative(table, "F_Rtau_lt_1", "nSamples")
+    assert same.rows == table.rows and not same.notes
+
+
+# ---------------------------------------------------------------------------
+# Parallel within a point (issue 12, item 4)
+
+
+@pytest.mark.parametrize(
+    ("points", "cores", "cells", "override", "decomposable", "expected"),
+    [
+        (30, 2, 18445, None, True, (2, 1)),  # P >= C: concurrent points
+        (2, 2, 18445, None, True, (2, 1)),
+        (1, 2, 18445, None, True, (1, 1)),  # 18 445 cells: 9 222 per rank is too few
+        (1, 2, 20000, None, True, (1, 2)),  # one point: both cores
+        (1, 8, 30000, None, True, (1, 3)),  # 30 000 cells: three ranks
+        (1, 8, 92225, None, True, (1, 8)),  # pseudo-2D 4 d_p: 9 ranks' worth
+        (2, 8, 92225, None, True, (2, 4)),
+        (3, 8, 92225, None, True, (3, 2)),  # floor(8 / 3)
+        (1, 16, 92225, None, True, (1, 9)),  # capped at 10k cells per rank
+        (1, 8, None, None, True, (1, 8)),  # size unknown: not capped
+        (1, 2, 92225, None, False, (1, 1)),  # serial template
+        (4, 8, 4536, 2, True, (4, 2)),  # override wins over the cap
+        (10, 8, 92225, 4, True, (2, 4)),
+        (10, 8, 92225, 1, False, (8, 1)),
+    ],
+)
+def test_choose_layout(
+    points: int,
+    cores: int,
+    cells: int | None,
+    override: int | None,
+    decomposable: bool,
+    expected: tuple[int, int],
+) -> None:
+    layout = runner.choose_layout(points, cores, cells, override, decomposable)
+    assert (layout.concurrent, layout.ranks) == expected, layout.reason
+
+
+def test_choose_layout_limits() -> None:
+    for bad in (0, 3):
+        with pytest.raises(study.StudyError, match="valid is 1 to the cores"):
+            runner.choose_layout(2, 2, None, bad)
+    with pytest.raises(study.StudyError, match="cannot run a point decomposed"):
+        runner.choose_layout(1, 2, None, 2, can_decompose=False)
+    # --max-parallel caps the points at once; the cores go to their ranks
+    layout = runner.choose_layout(10, 8, 92225, None, True, max_parallel=2)
+    assert (layout.concurrent, layout.ranks) == (2, 4)
+    assert runner.estimate_cells(study.DEFAULT_TEMPLATE) == 42 * 108
+    pseudo = study.DEFAULT_TEMPLATE.parent / "liBedPseudo2D"
+    assert runner.estimate_cells(pseudo) == 42 * 108 * 3
+    assert runner.can_decompose(pseudo)
+    assert not runner.can_decompose(study.DEFAULT_TEMPLATE)  # serial Allrun
+
+
+def test_the_cli_prints_its_layout_and_runs_decomposed(tmp_path: Path) -> None:
+    proc = regime_map(tmp_path, "--end-time", "0.25", "--cores", "2", nbo="48,3840")
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert (
+        "parallel layout: 2 points at once, 1 rank per point "
+        "(2 points >= 2 cores: points run concurrently)" in proc.stdout
+    )
+    # a template the runner decomposes itself (no Allrun, a decomposeParDict)
+    template = tmp_path / "par"
+    shutil.copytree(TEMPLATE, template)
+    (template / "Allrun").unlink()
+    (template / "system/decomposeParDict").write_text(
+        "numberOfSubdomains 1;\nmethod metis;\n"
+    )
+    proc = regime_map(
+        tmp_path,
+        "--end-time",
+        "0.25",
+        "--cores",
+        "2",
+        template=template,
+        study_dir="par-study",
+    )
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert "1 point at once, 2 MPI ranks (METIS) per point" in proc.stdout
+    case = tmp_path / "par-study/NBo48_aCoh0.01_u5"
+    assert (case / "fake-mpirun.txt").read_text().startswith("-np 2 ")
+    assert "numberOfSubdomains 2" in (case / "fake-decomposePar.txt").read_text()
+    # and the override
+    proc = regime_map(
+        tmp_path,
+        "--end-time",
+        "0.25",
+        "--cores",
+        "2",
+        "--ranks-per-point",
+        "1",
+        template=template,
+        study_dir="par-study2",
+    )
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert "1 rank per point (--ranks-per-point 1)" in proc.stdout
+
+
+@pytest.mark.parametrize("bad", ["0", "-2", "x", "1.5"])
+def test_ranks_per_point_must_be_a_positive_integer(tmp_path: Path, bad: str) -> None:
+    proc = regime_map(tmp_path, "--ranks-per-point", bad)
+    assert proc.returncode == 2 and "--ranks-per-point" in proc.stderr
+    assert "Traceback" not in proc.stderr
+    assert not (tmp_path / "regimeMap").exists()

@@ -4,6 +4,18 @@ The regime is the last line of ``fluidizationRegime/<t>/regime.dat`` when the
 case has it; otherwise the pure classifier of :mod:`cohesivefoam.regimes`
 decides from ``shearYieldRatio`` (F.dat, else RtauCDF.dat at R_tau = 1) and
 ``bedStatistics`` (bedStatistics.dat averaged over the window, alphaCDF.dat).
+
+Restarts: the rows of regime.dat and F.dat are running values over the
+whole window when the solver restored the function objects' state (it reads
+it from ``<time>/uniform/functionObjects``).  When a restarted segment's
+F.dat count starts again lower, the state was lost: F.dat is rebased onto
+the earlier segments (:func:`outputs.rebase_cumulative`) and regime.dat,
+whose last line then covers only the restarted part, is not the verdict:
+the classifier decides from the joined series, and the reasons say so.
+
+``until``: the window ends there (a case that ran further is cut; the
+distributions, written at the end of the run, are then not used).
+Corrupt rows are skipped and reported in ``warnings`` (count and file).
 """
 
 from __future__ import annotations
@@ -35,9 +47,11 @@ class CaseResult:
     variance_axial: float | None = None
     variance_lateral: float | None = None
     latest_time: float | None = None
+    end_time: float | None = None
     sources: dict[str, str] = field(default_factory=dict)
     missing: dict[str, str] = field(default_factory=dict)
     errors: list[str] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
 
     def as_dict(self) -> dict[str, Any]:
         return asdict(self)
@@ -55,14 +69,38 @@ def _window_start(table: outputs.Table, average_from: float | None) -> float | N
     return average_from if (times >= average_from).any() else None
 
 
+def _cumulative(table: outputs.Table, count: str) -> bool:
+    """Whether a series' counts rise strictly within each segment."""
+    k = 0
+    i = table.index(count)
+    for n in table.lengths or [len(table.rows)]:
+        counts = [float(r[i]) for r in table.rows[k : k + n]]
+        k += n
+        if any(b <= a for a, b in zip(counts, counts[1:], strict=False)):
+            return False
+    return True
+
+
 def analyse_case(
     case: Path,
     average_from: float | None = None,
     thresholds: regimes.Thresholds | None = None,
+    until: float | None = None,
 ) -> CaseResult:
     """Read a case's outputs and classify it (never raises on missing data)."""
     t = thresholds if thresholds is not None else regimes.Thresholds()
-    r = CaseResult(latest_time=outputs.latest_time(case))
+    r = CaseResult(latest_time=outputs.latest_time(case), end_time=until)
+    ran_past = (
+        until is not None
+        and r.latest_time is not None
+        and r.latest_time > until + 1e-9 * max(1.0, abs(until))
+    )
+
+    def note(table: outputs.Table) -> None:
+        corrupt = table.corrupt_summary()
+        for text in ([corrupt] if corrupt else []) + table.notes:
+            if text not in r.warnings:
+                r.warnings.append(text)
 
     def load(filename: str, series: bool = True) -> outputs.Table | None:
         try:
@@ -74,6 +112,16 @@ def analyse_case(
         except (OSError, OutputFormatError, ValueError) as err:
             r.errors.append(f"{filename}: {err}")
             return None
+        if table is not None:
+            note(table)
+            if series:
+                table = table.until(until)
+            elif ran_past:
+                r.errors.append(
+                    f"{filename}: {table.sources[-1]} is of the run to t = "
+                    f"{r.latest_time:g}, not of the window ending at {until:g}"
+                )
+                return None
         if table is None or len(table) == 0:
             r.missing[filename] = outputs.expected_location(case, filename)
             return None
@@ -86,8 +134,20 @@ def analyse_case(
         except (OutputFormatError, ValueError, IndexError) as err:
             r.errors.append(f"{filename}: {err}")
 
-    # F(R_tau < 1)
+    restarted_stats: list[str] = []
     f_table = load("F.dat")
+    if f_table is not None:
+        try:
+            if "nSamples" in f_table.columns and _cumulative(f_table, "nSamples"):
+                joined = outputs.rebase_cumulative(f_table, "F_Rtau_lt_1", "nSamples")
+                restarted_stats = joined.notes[len(f_table.notes) :]
+                note(joined)
+                f_table = joined
+        except (OutputFormatError, ValueError, IndexError) as err:
+            r.errors.append(f"F.dat: {err}")
+            f_table = None
+
+    # F(R_tau < 1)
     if f_table is not None:
 
         def _f() -> None:
@@ -165,10 +225,18 @@ def analyse_case(
     # the regime: the function object's verdict first
     try:
         regime_table = outputs.read_series(case, "regime.dat")
-    except (OSError, OutputFormatError) as err:
+    except (OSError, OutputFormatError, ValueError) as err:
         r.errors.append(f"regime.dat: {err}")
         regime_table = None
-    if regime_table is not None and len(regime_table) > 0:
+    if regime_table is not None:
+        note(regime_table)
+        regime_table = regime_table.until(until)
+    if regime_table is not None and len(regime_table) > 0 and restarted_stats:
+        r.reasons.append(
+            f"regime.dat not used: {regime_table.sources[-1]} covers only its "
+            "restarted part (the function objects' state was not restored)"
+        )
+    elif regime_table is not None and len(regime_table) > 0:
         last = regime_table.last()
         r.sources["regime.dat"] = str(regime_table.sources[-1])
         r.regime = last.get("regime", regimes.UNKNOWN)
@@ -196,5 +264,5 @@ def analyse_case(
     )
     r.regime = verdict.regime
     r.regime_source = "classifier"
-    r.reasons = verdict.reasons
+    r.reasons = r.reasons + verdict.reasons
     return r

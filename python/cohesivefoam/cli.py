@@ -13,6 +13,7 @@ import os
 import sys
 from pathlib import Path
 
+from cohesivefoam.runner import MIN_CELLS_PER_RANK
 from cohesivefoam.study import (
     DEFAULT_ENTRIES,
     DEFAULT_TEMPLATE,
@@ -38,6 +39,18 @@ def _positive_int(text: str) -> int:
     if value < 1:
         raise argparse.ArgumentTypeError(f"must be >= 1, got {value}")
     return value
+
+
+def _check_out_dir(out: Path) -> None:
+    """--out can be created: its nearest existing ancestor is a writable
+    directory (checked before the case is read, so no work is lost)."""
+    probe = out.absolute()
+    while not probe.exists() and probe != probe.parent:
+        probe = probe.parent
+    if not probe.is_dir():
+        raise StudyError(f"--out {out}: {probe} is not a directory")
+    if not os.access(probe, os.W_OK | os.X_OK):
+        raise StudyError(f"--out {out}: {probe} is not writable")
 
 
 def _regime_map_parser(sub: argparse._SubParsersAction) -> None:
@@ -97,10 +110,22 @@ def _regime_map_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--max-parallel",
         type=_positive_int,
-        help="points run at once (default: cores / ranks; with --slurm: all)",
+        help="at most this many points at once (default: as the layout chooses)",
     )
     p.add_argument(
-        "--ranks", type=_positive_int, default=1, help="MPI ranks per point (default 1)"
+        "--cores",
+        type=_positive_int,
+        help="cores to use (default: the cores this process may run on)",
+    )
+    p.add_argument(
+        "--ranks-per-point",
+        "--ranks",
+        dest="ranks",
+        type=_positive_int,
+        help="MPI ranks per point, 1 to --cores (default: chosen from the points, "
+        "the cores and the mesh: points concurrently when there are at least as "
+        "many points as cores, else floor(cores / points) ranks per point, at "
+        f"most one per {MIN_CELLS_PER_RANK} cells; the choice is printed)",
     )
     p.add_argument(
         "--retry-failed",
@@ -140,13 +165,21 @@ def _regime_map_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def _run_regime_map(args: argparse.Namespace) -> int:
-    from cohesivefoam.regimes import Thresholds
+    from cohesivefoam.regimes import ThresholdError, Thresholds
     from cohesivefoam.runner import RunOptions, SlurmOptions, StudySettings, run_study
     from cohesivefoam.study import make_points
 
-    thresholds = Thresholds(
-        **{k[3:]: v for k, v in vars(args).items() if k.startswith("th_")}
-    )
+    try:
+        thresholds = Thresholds(
+            **{k[3:]: v for k, v in vars(args).items() if k.startswith("th_")}
+        )
+    except ThresholdError as err:
+        flag = "--" + err.name.replace("_", "-")
+        raise StudyError(f"{flag}: {err}") from None
+    if args.cores is not None and args.ranks is not None and args.ranks > args.cores:
+        raise StudyError(
+            f"--ranks-per-point {args.ranks}: valid is 1 to --cores ({args.cores})"
+        )
     names = tuple(n.strip() for n in args.entry_names.split(","))
     if len(names) != 3 or not all(names):
         raise StudyError(f"--entry-names needs three names, got {args.entry_names!r}")
@@ -170,6 +203,7 @@ def _run_regime_map(args: argparse.Namespace) -> int:
     options = RunOptions(
         max_parallel=args.max_parallel,
         ranks=args.ranks,
+        cores=args.cores,
         retry_failed=args.retry_failed,
         progress=args.progress,
         slurm=slurm,
@@ -188,6 +222,9 @@ def _run_regime_map(args: argparse.Namespace) -> int:
         + ", ".join(f"{n} {s}" for s, n in sorted(outcome.counts.items()))
         + f"; results in {args.study_dir / 'regime-map.csv'} and regime-map.json"
     )
+    for r in outcome.records:
+        for warning in r.get("warnings") or []:
+            print(f"warning: {r['name']}: {warning}", file=sys.stderr)
     for r in failed:
         print(f"FAILED {r['name']}: {r['message']}", file=sys.stderr)
     return 1 if failed else 0
@@ -243,6 +280,8 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "pictures":
             from cohesivefoam.pictures import PicturesError, make_pictures
 
+            if args.out is not None:
+                _check_out_dir(args.out)
             try:
                 files = make_pictures(args.case, args.out)
             except PicturesError as err:
@@ -252,6 +291,11 @@ def main(argv: list[str] | None = None) -> int:
             return 0
     except StudyError as err:
         print(f"cohesivefoam: error: {err}", file=sys.stderr)
+        return 2
+    except OSError as err:
+        # a read-only or full disk, a missing directory: the user's to fix
+        where = f": {err.filename}" if err.filename else ""
+        print(f"cohesivefoam: error: {err.strerror or err}{where}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         return 130

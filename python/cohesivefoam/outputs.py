@@ -51,6 +51,12 @@ class Table:
     columns: list[str]
     rows: list[list[str]]
     sources: list[Path] = field(default_factory=list)
+    #: rows that were skipped as corrupt: (file, line number)
+    corrupt: list[tuple[Path, int]] = field(default_factory=list)
+    #: notes on how the segments of a restarted run were joined
+    notes: list[str] = field(default_factory=list)
+    #: rows of each source, in order (merged series)
+    lengths: list[int] = field(default_factory=list)
 
     def __len__(self) -> int:
         return len(self.rows)
@@ -77,6 +83,45 @@ class Table:
             raise OutputFormatError(f"{self.sources} has no data rows")
         return dict(zip(self.columns, self.rows[-1], strict=True))
 
+    def until(self, end: float | None) -> Table:
+        """The rows with time <= end (all when None)."""
+        if end is None:
+            return self
+        tol = 1e-9 * max(1.0, abs(end))
+        rows: list[list[str]] = []
+        lengths: list[int] = []
+        k = 0
+        for n in self.lengths or [len(self.rows)]:
+            kept = [r for r in self.rows[k : k + n] if float(r[0]) <= end + tol]
+            k += n
+            rows += kept
+            lengths.append(len(kept))
+        lengths = lengths if self.lengths else []
+        return Table(
+            self.columns, rows, self.sources, self.corrupt, self.notes, lengths
+        )
+
+    def corrupt_summary(self) -> str | None:
+        """``N corrupt rows skipped in FILE (lines ...)``, or None."""
+        if not self.corrupt:
+            return None
+        by_file: dict[Path, list[int]] = {}
+        for path, line in self.corrupt:
+            by_file.setdefault(path, []).append(line)
+        parts = []
+        for path, lines in by_file.items():
+            shown = ", ".join(str(n) for n in lines[:5])
+            more = ", ..." if len(lines) > 5 else ""
+            parts.append(
+                f"{len(lines)} corrupt row{'s' if len(lines) > 1 else ''} skipped "
+                f"in {path} (line{'s' if len(lines) > 1 else ''} {shown}{more})"
+            )
+        return "; ".join(parts)
+
+
+#: Columns of the output files that hold words, not numbers
+TEXT_COLUMNS = frozenset({"regime"})
+
 
 def _is_number(text: str) -> bool:
     try:
@@ -86,11 +131,32 @@ def _is_number(text: str) -> bool:
     return True
 
 
+def _valid_row(values: list[str], columns: list[str]) -> bool:
+    if len(values) != len(columns):
+        return False
+    return all(
+        col in TEXT_COLUMNS or _is_number(v)
+        for v, col in zip(values, columns, strict=True)
+    )
+
+
 def read_table(path: Path) -> Table:
-    """Read one output file; a truncated last row (being written) is skipped."""
+    """Read one output file.  A cut last row (the file being written, no
+    newline yet) is skipped; any other row that does not match the header
+    (column count, numbers) is skipped and counted in ``Table.corrupt``."""
+    data = path.read_bytes()
+    if b"\0" in data:
+        raise OutputFormatError(f"{path}: binary data, not a text table")
+    try:
+        text = data.decode()
+    except UnicodeDecodeError as err:
+        raise OutputFormatError(f"{path}: not a text table ({err.reason})") from None
     columns: list[str] | None = None
     rows: list[list[str]] = []
-    for line in path.read_text().splitlines():
+    corrupt: list[tuple[Path, int]] = []
+    lines = text.splitlines()
+    cut = bool(text) and not text.endswith("\n")
+    for number, line in enumerate(lines, start=1):
         stripped = line.strip()
         if not stripped:
             continue
@@ -101,12 +167,14 @@ def read_table(path: Path) -> Table:
         if columns is None:
             raise OutputFormatError(f"{path}: data before the '#' header line")
         values = stripped.split()
-        if len(values) != len(columns):
+        if not _valid_row(values, columns):
+            if not (cut and number == len(lines)):
+                corrupt.append((path, number))
             continue
         rows.append(values)
     if columns is None:
         raise OutputFormatError(f"{path}: no '#' header line naming the columns")
-    return Table(columns=columns, rows=rows, sources=[path])
+    return Table(columns=columns, rows=rows, sources=[path], corrupt=corrupt)
 
 
 def _start_time_dirs(directory: Path) -> list[tuple[float, Path]]:
@@ -171,7 +239,73 @@ def read_series(case: Path, filename: str) -> Table | None:
             )
         merged.rows += rows
         merged.sources.append(path)
+        merged.lengths.append(len(rows))
+        merged.corrupt += table.corrupt
     return merged
+
+
+def rebase_cumulative(table: Table, value: str, count: str) -> Table:
+    """Join the segments of a running (cumulative) series, such as F.dat's
+    ``F_Rtau_lt_1`` over ``nSamples``, into one series over the whole run.
+
+    A restarted run continues the running values when the function object's
+    state was restored (its first count is the last count before it plus
+    one): nothing to do.  When the state was lost or stale (the count
+    starts again lower), each row of that segment is rebased onto the
+    earlier segments: N = N_before + (n - n_0), V = (V_before N_before +
+    v n - v_0 n_0) / N, with (v_0, n_0) the restored state (nothing, or the
+    earlier row with that count).  ``Table.notes`` says which segments were
+    rebased.
+    """
+    if len(table.sources) < 2 or not table.rows:
+        return table
+    iv, ic = table.index(value), table.index(count)
+    out: list[list[str]] = []
+    notes = list(table.notes)
+    k = 0
+    rows = table.rows
+    lengths = table.lengths or [len(rows)]
+    for seg, path in enumerate(table.sources):
+        start = float(path.parent.name)
+        seg_rows = rows[k : k + lengths[seg]] if seg < len(lengths) else []
+        k += len(seg_rows)
+        if seg == 0 or not seg_rows:
+            out += seg_rows
+            continue
+        before = [r for r in out if float(r[0]) <= start + 1e-12]
+        n_before = float(before[-1][ic]) if before else 0.0
+        v_before = float(before[-1][iv]) if before else 0.0
+        out = before  # rows after the restart time are superseded
+        n0 = float(seg_rows[0][ic]) - 1.0
+        if abs(n0 - n_before) < 0.5:
+            out += seg_rows
+            continue
+        v0 = 0.0
+        if n0 > 0.5:
+            match = [r for r in out if abs(float(r[ic]) - n0) < 0.5]
+            if not match:
+                raise OutputFormatError(
+                    f"{path}: its run restarted with {n0:g} samples, which no "
+                    "earlier row has: the segments cannot be joined"
+                )
+            v0 = float(match[-1][iv])
+        notes.append(
+            f"{path} restarted its statistics at t = {start:g} with {n0:g} "
+            f"samples instead of {n_before:g}: rebased onto the earlier segments"
+        )
+        for r in seg_rows:
+            n, v = float(r[ic]), float(r[iv])
+            total = n_before + (n - n0)
+            new = list(r)
+            new[ic] = f"{total:.17g}"
+            new[iv] = (
+                f"{(v_before * n_before + v * n - v0 * n0) / total:.17g}"
+                if total > 0
+                else r[iv]
+            )
+            out.append(new)
+    out += rows[k:]
+    return Table(table.columns, out, table.sources, table.corrupt, notes, [])
 
 
 def read_latest(case: Path, filename: str) -> Table | None:
@@ -180,6 +314,11 @@ def read_latest(case: Path, filename: str) -> Table | None:
     if not files:
         return None
     return read_table(files[-1][1])
+
+
+def time_dirs(directory: Path) -> list[tuple[float, Path]]:
+    """Numeric subdirectories (times) of a directory, by time."""
+    return _start_time_dirs(directory)
 
 
 def time_directories(directory: Path) -> list[float]:

@@ -28,7 +28,9 @@ cells, which bedStatistics.dat does not have: here the bed-averaged
 
 from __future__ import annotations
 
+import math
 from dataclasses import asdict, dataclass, field
+from typing import ClassVar
 
 import numpy as np
 import numpy.typing as npt
@@ -57,8 +59,45 @@ class Thresholds:
     tensile_dominance: float = 1.0
     bed_alpha_min: float = 0.05
 
+    #: valid range of each threshold, inclusive (fractions in [0, 1],
+    #: speed and ratio non-negative and finite)
+    RANGES: ClassVar[dict[str, tuple[float, float]]] = {
+        "f_transition": (0.0, 1.0),
+        "f_clustering": (0.0, 1.0),
+        "f_yield": (0.0, 1.0),
+        "uniform_alpha_tol": (0.0, 1.0),
+        "max_alpha_spread": (0.0, 1.0),
+        "still_speed": (0.0, math.inf),
+        "tensile_dominance": (0.0, math.inf),
+        "bed_alpha_min": (0.0, 1.0),
+    }
+
+    def __post_init__(self) -> None:
+        for name, (lo, hi) in self.RANGES.items():
+            value = getattr(self, name)
+            if not (math.isfinite(value) and lo <= value <= hi):
+                bound = f"[{lo:g}, {hi:g}]" if math.isfinite(hi) else f">= {lo:g}"
+                raise ThresholdError(
+                    name, f"{name} = {value:g} is out of range: valid is {bound}"
+                )
+        if not self.f_transition <= self.f_clustering <= self.f_yield:
+            raise ThresholdError(
+                "f_clustering",
+                f"f_transition = {self.f_transition:g}, f_clustering = "
+                f"{self.f_clustering:g}, f_yield = {self.f_yield:g}: valid is "
+                "f_transition <= f_clustering <= f_yield",
+            )
+
     def as_dict(self) -> dict[str, float]:
         return asdict(self)
+
+
+class ThresholdError(ValueError):
+    """A threshold outside its valid range (``name`` is the field)."""
+
+    def __init__(self, name: str, message: str) -> None:
+        super().__init__(message)
+        self.name = name
 
 
 @dataclass(frozen=True)

@@ -16,13 +16,29 @@ logs are kept and the manifest says why.  On Ctrl-C (or SIGTERM) every
 running process group is terminated, the running points are marked
 ``interrupted`` and the manifest is saved: rerunning the same command
 continues them.
+
+Integrity (:mod:`cohesivefoam.procs`): one tool per study (a lock with the
+owner's PID and start time); the session of every command is recorded, so
+that a rerun after the tool was killed ends the solvers it left (and marks
+their points interrupted) instead of starting a second solver in the same
+case.  A resumed point restarts from its newest *complete* time directory;
+incomplete ones (a write cut by a kill or a full disk) are moved to
+``CASE/incomplete-times/``, never deleted.  ``regime-map.csv`` covers every
+point of the study, each over its own window (a point that ran past the
+requested end time is cut there).
+
+Cores: points run concurrently, or each on several MPI ranks (METIS), as
+:func:`choose_layout` decides from the points, the cores and the mesh; the
+choice is printed, ``--ranks-per-point N`` overrides it.
 """
 
 from __future__ import annotations
 
 import asyncio
 import contextlib
+import math
 import os
+import re
 import shlex
 import shutil
 import signal
@@ -34,7 +50,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, TextIO
 
-from cohesivefoam import outputs, study
+from cohesivefoam import outputs, procs, study
 from cohesivefoam.analysis import analyse_case
 from cohesivefoam.regimes import Thresholds
 from cohesivefoam.study import Manifest, Point, StudyError
@@ -77,7 +93,8 @@ class StudySettings:
 @dataclass
 class RunOptions:
     max_parallel: int | None = None
-    ranks: int = 1
+    ranks: int | None = None  # per point; None: choose_layout decides
+    cores: int | None = None  # None: the cores this process may use
     retry_failed: bool = False
     progress: str = "auto"  # auto | live | plain
     slurm: SlurmOptions | None = None
@@ -89,6 +106,169 @@ class StudyOutcome:
     records: list[dict[str, Any]]
     counts: dict[str, int]
     interrupted: bool = False
+
+
+# ---------------------------------------------------------------------------
+# Points at once, or ranks per point
+
+#: Fewest cells per MPI rank worth a rank: below it the halo exchange eats
+#: the gain (the 18 445-cell 2D bed at 4 d_p scales poorly past 2 ranks;
+#: bench/ measured 54 000 against 31 000 cell-steps/s on 2 ranks for the
+#: 92 225-cell pseudo-2D bed).  Project choice.
+MIN_CELLS_PER_RANK = 10_000
+
+
+@dataclass(frozen=True)
+class Layout:
+    concurrent: int  # points run at once
+    ranks: int  # MPI ranks per point
+    reason: str
+
+    def describe(self) -> str:
+        ranks = "1 rank" if self.ranks == 1 else f"{self.ranks} MPI ranks (METIS)"
+        return (
+            f"parallel layout: {self.concurrent} point"
+            f"{'s' if self.concurrent != 1 else ''} at once, {ranks} per point "
+            f"({self.reason})"
+        )
+
+
+def choose_layout(
+    points: int,
+    cores: int,
+    cells: int | None = None,
+    ranks_per_point: int | None = None,
+    can_decompose: bool = True,
+    max_parallel: int | None = None,
+    min_cells_per_rank: int = MIN_CELLS_PER_RANK,
+) -> Layout:
+    """Run points concurrently or each point on several ranks.
+
+    With P points (at most ``max_parallel`` at once) and C cores:
+
+    - P >= C: one rank per point, C points at once (independent points
+      scale perfectly, a decomposed one does not);
+    - P < C: every point at once, each on floor(C / P) ranks, but no more
+      ranks than cells / ``min_cells_per_rank`` (at least 1): a small mesh
+      gains nothing from more ranks, the spare cores stay free;
+    - a template that cannot run decomposed (its Allrun ignores ``-np``, or
+      no Allrun and no ``system/decomposeParDict``): one rank per point;
+    - ``ranks_per_point`` N (1 <= N <= C) overrides: floor(C / N) points at
+      once.
+    """
+    if points < 1 or cores < 1:
+        raise StudyError(f"need points >= 1 and cores >= 1, got {points}, {cores}")
+    wanted = min(points, max_parallel) if max_parallel else points
+    if ranks_per_point is not None:
+        if not 1 <= ranks_per_point <= cores:
+            raise StudyError(
+                f"--ranks-per-point {ranks_per_point}: valid is 1 to the cores "
+                f"given ({cores})"
+            )
+        if ranks_per_point > 1 and not can_decompose:
+            raise StudyError(
+                f"--ranks-per-point {ranks_per_point}: the template cannot run "
+                "a point decomposed (its Allrun ignores -np, or it has no "
+                "system/decomposeParDict): use --ranks-per-point 1"
+            )
+        n = max(1, min(wanted, cores // ranks_per_point))
+        return Layout(n, ranks_per_point, f"--ranks-per-point {ranks_per_point}")
+    some = f"{wanted} point{'s' if wanted > 1 else ''}"
+    if wanted >= cores:
+        return Layout(cores, 1, f"{some} >= {cores} cores: points run concurrently")
+    if not can_decompose:
+        return Layout(
+            wanted,
+            1,
+            f"{some} < {cores} cores, but the template runs serially "
+            "(its Allrun ignores -np, or no system/decomposeParDict)",
+        )
+    ranks = cores // wanted
+    reason = f"{some} < {cores} cores"
+    if cells is not None:
+        cap = max(1, cells // min_cells_per_rank)
+        if cap < ranks:
+            ranks = cap
+            reason += (
+                f"; {cells} cells allow {cap} rank{'s' if cap > 1 else ''} at "
+                f">= {min_cells_per_rank} cells per rank"
+            )
+    else:
+        reason += "; mesh size unknown, not capped"
+    return Layout(wanted, ranks, reason)
+
+
+def can_decompose(case: Path) -> bool:
+    """Whether the runner can run the case on several ranks: an Allrun that
+    takes ``-np`` and runs in parallel, or no Allrun and a decomposeParDict."""
+    allrun = case / "Allrun"
+    if allrun.is_file():
+        text = allrun.read_text(errors="replace")
+        return "parseRunOptions" in text and ("nProcs" in text or "-parallel" in text)
+    return (case / "system/decomposeParDict").is_file()
+
+
+def _mesh_text(meshp: Path, depth: int = 0) -> str:
+    """The text of a meshParameters file with its ``#include`` files in place
+    (foamlib cannot parse their ``${resolutions.${resolution}.nx}``)."""
+    text = re.sub(r"//.*", "", meshp.read_text(errors="replace"))
+    text = re.sub(r"/\*.*?\*/", "", text, flags=re.DOTALL)
+
+    def include(m: re.Match[str]) -> str:
+        path = (meshp.parent / m.group(1)).resolve()
+        return _mesh_text(path, depth + 1) if depth < 3 and path.is_file() else ""
+
+    return re.sub(r'^\s*#include\s+"([^"]+)"', include, text, flags=re.MULTILINE)
+
+
+def _mesh_size(meshp: Path) -> int | None:
+    text = _mesh_text(meshp)
+    top = {
+        m.group(1): m.group(2).strip()
+        for m in re.finditer(r"^(\w+)[ \t]+([^;\n]+);", text, flags=re.MULTILINE)
+    }
+    name = top.get("resolution")
+    if name is None:
+        return None
+    block = re.search(r"\b" + re.escape(name) + r"\s*\{([^}]*)\}", text)
+    if block is None:
+        return None
+    sizes = dict(re.findall(r"(\w+)\s+(\d+)\s*;", block.group(1)))
+    nz_text = top.get("nz", "1")
+    nz = sizes.get("nDepth", "1") if "nDepth" in nz_text else nz_text
+    try:
+        dims = (int(sizes["nx"]), int(sizes["ny"]), int(nz))
+    except (KeyError, ValueError):
+        return None
+    return math.prod(dims) if min(dims) > 0 else None
+
+
+def estimate_cells(template: Path) -> int | None:
+    """The template's cell count: its mesh (constant/polyMesh/owner), else
+    nx * ny * nz of its ``system/meshParameters`` resolution (the
+    cohesiveFluidisedBed tutorials); None when it cannot tell."""
+    owner = template / "constant/polyMesh/owner"
+    if owner.is_file():
+        with owner.open("rb") as f:
+            head = f.read(2048).decode(errors="replace")
+        for word in head.split():
+            if word.strip('"').startswith("nCells:"):
+                with contextlib.suppress(ValueError):
+                    return int(word.strip('"').split(":", 1)[1])
+    meshp = template / "system/meshParameters"
+    if meshp.is_file():
+        try:
+            return _mesh_size(meshp)
+        except Exception:  # noqa: BLE001 - a dictionary foamlib cannot parse
+            return None
+    return None
+
+
+def available_cores() -> int:
+    try:
+        return len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):
+        return os.cpu_count() or 1
 
 
 # ---------------------------------------------------------------------------
@@ -304,19 +484,81 @@ class StudyRunner:
     def __init__(self, settings: StudySettings, options: RunOptions) -> None:
         # absolute paths: job scripts and messages must not depend on the cwd
         settings.template = settings.template.resolve()
-        settings.study_dir = settings.study_dir.resolve()
+        settings.study_dir = settings.study_dir.absolute()
         self.s = settings
         self.o = options
         self.env = options.env if options.env is not None else foam_environment()
-        self.env["COHESIVEFOAM_RANKS"] = str(options.ranks)
-        self.manifest = Manifest.load_or_create(settings.study_dir, settings.as_dict())
+        # read again under the lock (run): another tool may have changed it
+        self.manifest = Manifest(settings.study_dir, settings.as_dict())
         self.end_times: dict[str, float] = {}
+        self.layout = Layout(1, options.ranks or 1, "not chosen yet")
+        self.lock = procs.StudyLock(settings.study_dir)
+
+    @property
+    def ranks(self) -> int:
+        return self.layout.ranks
+
+    # -- checks before anything is written ----------------------------------
+    def validate(self) -> None:
+        s = self.s
+        study.check_template(s.template, s.parameters_file, s.entry_names)
+        s.parameters_file = study.parameters_path(s.template, s.parameters_file)
+        study.check_study_dir(s.study_dir, s.template)
+        start = study.start_time(s.template)
+        end = s.end_time if s.end_time is not None else study.end_time(s.template)
+        what = (
+            "--end-time"
+            if s.end_time is not None
+            else (f"endTime of {s.template}/system/controlDict")
+        )
+        if not math.isfinite(end) or end <= start:
+            raise StudyError(
+                f"{what} {end:g}: valid is a finite time after the template's "
+                f"startTime {start:g}"
+            )
+        sampled = study.averaging_start(s.template)
+        if sampled is not None and end <= sampled:
+            raise StudyError(
+                f"{what} {end:g}: valid is after the template's averaging start "
+                f"{sampled:g} (timeStart of its statistics, "
+                f"{s.template}/system/cohesiveStatistics): the verdict needs samples"
+            )
+        if s.average_from is not None and not (
+            math.isfinite(s.average_from) and 0 <= s.average_from < end
+        ):
+            raise StudyError(
+                f"--average-from {s.average_from:g}: valid is 0 <= T < the end "
+                f"time {end:g}"
+            )
+        if self.o.slurm is not None and shutil.which("sbatch") is None:
+            raise StudyError(
+                "--slurm: no 'sbatch' on PATH (is this a Slurm login node?); "
+                "run without --slurm to run the points on this machine"
+            )
+        cores = self.o.cores if self.o.cores is not None else available_cores()
+        if cores < 1:
+            raise StudyError(f"--cores {cores}: valid is >= 1")
+        if self.o.slurm is not None:
+            r = self.o.ranks or 1
+            self.layout = Layout(
+                len(s.points), r, f"--slurm: every point submitted, {r} rank(s) each"
+            )
+        else:
+            self.layout = choose_layout(
+                len(s.points),
+                cores,
+                estimate_cells(s.template),
+                self.o.ranks,
+                can_decompose(s.template),
+                self.o.max_parallel,
+            )
+        self.env["COHESIVEFOAM_RANKS"] = str(self.layout.ranks)
 
     # -- planning -----------------------------------------------------------
     def required_end(self, case: Path) -> float:
         return self.s.end_time if self.s.end_time is not None else study.end_time(case)
 
-    def plan(self, point: Point) -> str:
+    def plan(self, point: Point, progress: Progress | None = None) -> str:
         """fresh | resume | done | failed (kept)"""
         case = self.s.study_dir / point.name
         entry = self.manifest.points.get(point.name, {})
@@ -324,11 +566,52 @@ class StudyRunner:
             return "fresh"
         end = self.required_end(case)
         self.end_times[point.name] = end
+        marked = study.marked_end(case)
+        if marked is None or not study.reached(marked, end):
+            # a cut write must not pass for the end time, nor be restarted
+            for message in study.set_aside_incomplete_times(case):
+                if progress is not None:
+                    progress.event(point.name, message)
         if study.is_done(case, end):
             return "done"
         if entry.get("status") == "failed" and not self.o.retry_failed:
             return "failed"
         return "resume" if study.solver_started(case) else "fresh"
+
+    def end_orphans(self, progress: Progress) -> None:
+        """End the solvers a killed tool left running; fix their status."""
+        for name, entry in self.manifest.points.items():
+            session, started = entry.get("session"), entry.get("session_start")
+            if entry.get("status") != "running" and session is None:
+                continue
+            case = self.s.study_dir / name
+            left: list[int] = []
+            if isinstance(session, int) and isinstance(started, int):
+                left = procs.orphans(session, started, case)
+            if left:
+                progress.event(
+                    name,
+                    "ending the processes a killed cohesivefoam left running: PID "
+                    + ", ".join(str(p) for p in left),
+                )
+                alive = procs.end_processes(left)
+                if alive:
+                    raise StudyError(
+                        f"{case}: processes {', '.join(map(str, alive))} of an "
+                        "earlier cohesivefoam still run and do not stop: end them "
+                        "(kill -9) before rerunning"
+                    )
+            if entry.get("status") == "running":
+                latest = outputs.latest_time(case)
+                self.manifest.update(
+                    name,
+                    status="interrupted",
+                    message=f"the earlier cohesivefoam was killed at t = {latest}; "
+                    "rerun to continue",
+                    session=None,
+                )
+            else:
+                self.manifest.update(name, session=None)
 
     # -- running ------------------------------------------------------------
     async def _exec(self, argv: list[str], case: Path, log: str, point: str) -> int:
@@ -346,11 +629,17 @@ class StudyRunner:
             except FileNotFoundError:
                 out.write(f"cohesivefoam: command not found: {argv[0]}\n".encode())
                 return 127
+            # the session, so that a rerun after a SIGKILL finds what it left
+            self.manifest.update(
+                point, session=proc.pid, session_start=procs.start_time(proc.pid)
+            )
             try:
-                return await proc.wait()
+                rc = await proc.wait()
             except asyncio.CancelledError:
                 await self._terminate(proc, case, log)
                 raise
+            self.manifest.update(point, session=None)
+            return rc
 
     async def _terminate(
         self, proc: asyncio.subprocess.Process, case: Path, log: str
@@ -373,6 +662,10 @@ class StudyRunner:
         if action == "fresh":
             previous = [p for p in case.glob("log.*")] if case.is_dir() else []
             kept = {p.name: p.read_bytes() for p in previous}
+            aside = case / study.INCOMPLETE_DIR
+            keep_aside = self.s.study_dir / f".{point.name}.{study.INCOMPLETE_DIR}"
+            if aside.is_dir():
+                os.rename(aside, keep_aside)  # moved aside is never deleted
             study.clone_point(
                 self.s.template,
                 case,
@@ -382,6 +675,8 @@ class StudyRunner:
                 self.s.entry_names,
                 self.env,
             )
+            if keep_aside.is_dir():
+                os.rename(keep_aside, aside)
             if kept:
                 done_attempts = self.manifest.points.get(point.name, {}).get(
                     "attempts", 0
@@ -390,11 +685,14 @@ class StudyRunner:
                 attempt.mkdir(exist_ok=True)
                 for name, data in kept.items():
                     (attempt / name).write_bytes(data)
-            if self.o.ranks > 1:
-                set_subdomains(case, self.o.ranks)
+            if self.ranks > 1 and not (case / "Allrun").is_file():
+                set_subdomains(case, self.ranks)
             app = study.application(case)
-            commands = fresh_commands(case, app, self.o.ranks)
+            commands = fresh_commands(case, app, self.ranks)
         else:
+            study.check_point_entries(
+                case / self.s.parameters_file, point, self.s.entry_names
+            )
             study.set_control(case, start_from="latestTime", end=self.s.end_time)
             app = study.application(case)
             commands = resume_commands(case, app)
@@ -424,6 +722,7 @@ class StudyRunner:
                 message=how,
                 attempts=attempts,
                 point=point.as_dict(),
+                end_time=self.end_times[name],
             )
             progress.started(name, case, how)
             rc = 0
@@ -432,7 +731,7 @@ class StudyRunner:
                     script = case / "cohesivefoam-job.sh"
                     script.write_text(slurm_script(commands, case))
                     script.chmod(0o755)
-                    argv = sbatch_argv(name, case, script, self.o.ranks, self.o.slurm)
+                    argv = sbatch_argv(name, case, script, self.ranks, self.o.slurm)
                     rc = await self._exec(argv, case, "log.sbatch", name)
                 else:
                     for argv, log in commands:
@@ -445,6 +744,7 @@ class StudyRunner:
                     status="interrupted",
                     message=f"interrupted at t = {outputs.latest_time(case)}; "
                     "rerun to continue",
+                    session=None,
                 )
                 progress.finished(name, "interrupted")
                 raise
@@ -484,12 +784,7 @@ class StudyRunner:
         )
 
     async def run_all(self, work: list[tuple[Point, str]], progress: Progress) -> None:
-        n = self.o.max_parallel or (
-            len(work)
-            if self.o.slurm is not None
-            else max(1, (os.cpu_count() or 1) // self.o.ranks)
-        )
-        sem = asyncio.Semaphore(max(1, n))
+        sem = asyncio.Semaphore(max(1, self.layout.concurrent))
         loop = asyncio.get_running_loop()
         main = asyncio.current_task()
         if main is not None:
@@ -516,27 +811,35 @@ class StudyRunner:
         return Progress(total)
 
     def run(self) -> StudyOutcome:
-        study.check_template(
-            self.s.template, self.s.parameters_file, self.s.entry_names
-        )
-        if self.o.slurm is not None and shutil.which("sbatch") is None:
-            raise StudyError(
-                "--slurm: no 'sbatch' on PATH (is this a Slurm login node?); "
-                "run without --slurm to run the points on this machine"
-            )
-        if self.o.ranks < 1:
-            raise StudyError("--ranks must be >= 1")
-        self.s.study_dir.mkdir(parents=True, exist_ok=True)
+        self.validate()
+        try:
+            self.s.study_dir.mkdir(parents=True, exist_ok=True)
+        except OSError as err:
+            raise StudyError(f"cannot create the study directory: {err}") from None
+        try:
+            self.lock.acquire()
+        except procs.LockError as err:
+            raise StudyError(str(err)) from None
+        except OSError as err:
+            raise StudyError(f"cannot lock the study directory: {err}") from None
+        try:
+            return self._run_locked()
+        finally:
+            self.manifest.close()
+            self.lock.release()
+
+    def _run_locked(self) -> StudyOutcome:
+        self.manifest = Manifest.load_or_create(self.s.study_dir, self.s.as_dict())
         progress = self.make_progress(len(self.s.points))
+        progress.write_line(self.layout.describe())
+        self.end_orphans(progress)
         work: list[tuple[Point, str]] = []
         for point in self.s.points:
-            action = self.plan(point)
+            action = self.plan(point, progress)
             entry = self.manifest.points.get(point.name, {})
             if action in ("done", "failed"):
                 if action == "done" and entry.get("status") != "done":
-                    self.manifest.update(
-                        point.name, status="done", point=point.as_dict()
-                    )
+                    entry.update(status="done", point=point.as_dict())
                 progress.counts[action] += 1
                 progress.event(
                     point.name,
@@ -544,15 +847,14 @@ class StudyRunner:
                     entry.get("message", "") if action == "failed" else "",
                 )
             else:
-                self.manifest.update(
-                    point.name,
+                self.manifest.points.setdefault(point.name, {}).update(
                     status=entry.get("status", "pending")
                     if entry.get("status") in ("interrupted", "failed")
                     else "pending",
                     point=point.as_dict(),
                 )
                 work.append((point, action))
-        self.manifest.save()
+        self.manifest.save()  # once: O(1) per point from here on (journal)
         interrupted = False
         try:
             asyncio.run(self.run_all(work, progress))
@@ -561,11 +863,10 @@ class StudyRunner:
         finally:
             progress.close()
             # anything still marked running was cut off: make it resumable
+            names = {p.name for p, _ in work}
             for name, entry in self.manifest.points.items():
-                if entry.get("status") == "running" and any(
-                    p.name == name for p, _ in work
-                ):
-                    self.manifest.points[name]["status"] = "interrupted"
+                if entry.get("status") == "running" and name in names:
+                    entry["status"] = "interrupted"
             self.manifest.save()
         if interrupted:
             return StudyOutcome(
@@ -577,17 +878,48 @@ class StudyRunner:
             counts[rec["status"]] = counts.get(rec["status"], 0) + 1
         return StudyOutcome(records=records, counts=counts)
 
+    def study_points(self) -> list[tuple[Point, float | None]]:
+        """Every point of the study (this command's first, then the earlier
+        ones from the manifest) with the end time of its window."""
+        out: list[tuple[Point, float | None]] = []
+        seen = set()
+        for point in self.s.points:
+            seen.add(point.name)
+            out.append((point, self.end_times.get(point.name)))
+        for name, entry in self.manifest.points.items():
+            values = entry.get("point")
+            if name in seen or not isinstance(values, dict):
+                continue
+            try:
+                point = Point(
+                    float(values["N_Bo"]),
+                    float(values["alphaCoh1"]),
+                    float(values["uByUmf"]),
+                )
+            except (KeyError, TypeError, ValueError):
+                continue
+            end = entry.get("end_time")
+            out.append((point, float(end) if isinstance(end, int | float) else None))
+        return out
+
     def report(self) -> list[dict[str, Any]]:
         records = []
-        for point in self.s.points:
+        for point, end in self.study_points():
             case = self.s.study_dir / point.name
             entry = self.manifest.points.get(point.name, {})
             status = entry.get("status", "pending")
             result = (
-                analyse_case(case, self.s.average_from, self.s.thresholds)
+                analyse_case(case, self.s.average_from, self.s.thresholds, end)
                 if case.is_dir()
                 else None
             )
+            if result is not None and end is not None and result.latest_time:
+                if result.latest_time > end + 1e-9 * max(1.0, end):
+                    result.warnings.insert(
+                        0,
+                        f"ran to t = {result.latest_time:g}: reported over the "
+                        f"window ending at {end:g}",
+                    )
             records.append(
                 study.point_record(
                     point, status, entry.get("message", ""), case, result

@@ -1,16 +1,26 @@
 """Study points, case cloning, dictionary entries, the manifest and resume.
 
 A study directory holds one case per (N_Bo, alpha_coh,1, u/u_mf) point,
-named e.g. ``NBo960_aCoh0.05_u5``, and ``study.json``, the manifest: the
-study's settings and every point's status (pending, running, done, failed,
-interrupted) with its message.  The manifest is rewritten atomically (temporary
-file + rename) at every change, so an interrupted study is always resumable.
+named e.g. ``NBo960_aCoh0.05_u5`` (the values to 12 significant digits, so
+that distinct values get distinct names), and the manifest: ``study.json``
+(the study's settings and every point's status: pending, running, done,
+failed, interrupted, with its message), written atomically (temporary file +
+rename) when a run starts and ends, and ``study.journal``, one JSON line per
+change in between (appended: O(1) per point, however large the study).
+Reading the manifest replays the journal over ``study.json``; an interrupted
+study is always resumable.
+
+Every write stays inside the study directory: the template is copied, the
+parameters file is copied into each point's case (a symbolic link is
+replaced by a copy of its target) and only the copy is changed.  Files are
+created with the permissions the umask allows.
 """
 
 from __future__ import annotations
 
 import contextlib
 import csv
+import io
 import itertools
 import json
 import math
@@ -109,7 +119,7 @@ def parse_values(spec: str) -> list[float]:
             values += [start + step * k for k in range(count)]
     out: list[float] = []
     for v in values:
-        v = float(f"{v:.12g}")
+        v = float(f"{v:.{VALUE_DIGITS}g}")
         if v not in out:
             out.append(v)
     if not out:
@@ -117,8 +127,13 @@ def parse_values(spec: str) -> list[float]:
     return out
 
 
+#: Significant digits of the values (parse_values rounds to them) and names
+VALUE_DIGITS = 12
+
+
 def format_value(x: float) -> str:
-    return f"{x:g}"
+    """A value as in point names: exact to VALUE_DIGITS digits."""
+    return f"{x:.{VALUE_DIGITS}g}"
 
 
 @dataclass(frozen=True)
@@ -156,7 +171,17 @@ def make_points(
             raise StudyError(f"no {label} values")
         if any(v < 0 for v in values):
             raise StudyError(f"{label} must be >= 0, got {list(values)}")
-    return [Point(*p) for p in itertools.product(nbo, alpha_coh1, u_ratio)]
+    points = [Point(*p) for p in itertools.product(nbo, alpha_coh1, u_ratio)]
+    seen: dict[str, Point] = {}
+    for p in points:
+        other = seen.setdefault(p.name, p)
+        if other != p:
+            raise StudyError(
+                f"points {other.as_dict()} and {p.as_dict()} would share the "
+                f"name {p.name} (values are named to {VALUE_DIGITS} significant "
+                "digits): give values that differ within those digits"
+            )
+    return list(seen.values()) if len(seen) < len(points) else points
 
 
 # ---------------------------------------------------------------------------
@@ -264,6 +289,48 @@ def link_template_siblings(template: Path, study_dir: Path) -> list[Path]:
 _SIBLING = re.compile(r"\.\./([A-Za-z0-9_][A-Za-z0-9_.-]*)")
 
 
+def parameters_path(template: Path, parameters_file: str) -> str:
+    """The parameters file relative to the template; an error when it is not
+    inside the template (every point gets its own copy, so a file outside
+    would be shared by every point and rewritten by each)."""
+    given = Path(parameters_file)
+    tpl = template.resolve()
+    full = given if given.is_absolute() else tpl / given
+    try:
+        rel = Path(os.path.normpath(full)).relative_to(tpl)
+    except ValueError:
+        raise StudyError(
+            f"--parameters-file {parameters_file}: not inside the template {tpl} "
+            "(it is copied into every point's case and changed there only: give "
+            "a path relative to the template, e.g. constant/cohesionParameters)"
+        ) from None
+    if not rel.parts or rel.parts[0] == "..":
+        raise StudyError(
+            f"--parameters-file {parameters_file}: not a file of the template {tpl}"
+        )
+    return rel.as_posix()
+
+
+def _private_copy(case: Path, rel: str) -> Path:
+    """``case/rel`` as a regular file of the case: a symbolic link (a copy of
+    a template that links its parameters elsewhere) is replaced by a copy of
+    its target, so that changing it never writes outside the case."""
+    path = case / rel
+    root = case.resolve()
+    parent = path.parent.resolve()
+    if parent != root and root not in parent.parents:
+        raise StudyError(
+            f"{path}: its directory {parent} is outside the case {root} (a "
+            "symbolic link in the template): the study only writes inside the "
+            "study directory"
+        )
+    if path.is_symlink():
+        data = path.read_bytes()
+        path.unlink()
+        path.write_bytes(data)
+    return path
+
+
 def clone_point(
     template: Path,
     dst: Path,
@@ -276,8 +343,10 @@ def clone_point(
     """Clone the template (without its results) and set the point's entries.
 
     Like foamlib's ``FoamCase.clone``, but the template's ``Allclean`` (if
-    any) runs in ``env`` (the OpenFOAM environment it needs).
+    any) runs in ``env`` (the OpenFOAM environment it needs).  The point's
+    entries are read back: the case runs the parameters its name says.
     """
+    rel = parameters_path(template, parameters_file)
     if dst.exists():
         shutil.rmtree(dst)
     link_template_siblings(template, dst.parent)
@@ -295,8 +364,27 @@ def clone_point(
             raise StudyError(f"{dst}/Allclean exited {proc.returncode}:\n{tail}")
     else:
         FoamCase(template).clone(dst)
-    set_entries(dst / parameters_file, point.entries(entry_names))
+    params = _private_copy(dst, rel)
+    wanted = point.entries(entry_names)
+    set_entries(params, wanted)
+    check_point_entries(params, point, entry_names)
     set_control(dst, start_from="startTime", end=end)
+
+
+def check_point_entries(
+    params: Path, point: Point, entry_names: tuple[str, str, str] = DEFAULT_ENTRIES
+) -> None:
+    """The case's parameters are the point's (its name says what it runs)."""
+    back = FoamFile(params)
+    for key, value in point.entries(entry_names).items():
+        got = back.get(key)
+        if not isinstance(got, int | float) or not math.isclose(
+            float(got), float(value), rel_tol=1e-12, abs_tol=0.0
+        ):
+            raise StudyError(
+                f"{params}: {key} is {got!r} after setting it to {value!r} for "
+                f"point {point.name}"
+            )
 
 
 def set_control(case: Path, start_from: str, end: float | None) -> None:
@@ -309,17 +397,28 @@ def set_control(case: Path, start_from: str, end: float | None) -> None:
 # ---------------------------------------------------------------------------
 # Manifest
 
+JOURNAL = "study.journal"
 
-def write_json_atomic(path: Path, data: Any) -> None:
-    """Write JSON so that a reader (or a crash) never sees a partial file."""
+
+def file_mode() -> int:
+    """The mode of a new file under the current umask (0666 & ~umask)."""
+    mask = os.umask(0)
+    os.umask(mask)
+    return 0o666 & ~mask
+
+
+def write_text_atomic(path: Path, text: str, durable: bool = True) -> None:
+    """Write a file so that a reader (or a crash) never sees a partial one;
+    created with the umask's permissions (mkstemp alone gives 0600)."""
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
     try:
-        with os.fdopen(fd, "w") as f:
-            json.dump(data, f, indent=2, sort_keys=False)
-            f.write("\n")
+        os.fchmod(fd, file_mode())
+        with os.fdopen(fd, "w", newline="") as f:
+            f.write(text)
             f.flush()
-            os.fsync(f.fileno())
+            if durable:
+                os.fsync(f.fileno())
         os.replace(tmp, path)
     except BaseException:
         with contextlib.suppress(FileNotFoundError):
@@ -327,22 +426,50 @@ def write_json_atomic(path: Path, data: Any) -> None:
         raise
 
 
+def write_json_atomic(path: Path, data: Any) -> None:
+    """Write JSON so that a reader (or a crash) never sees a partial file."""
+    write_text_atomic(path, json.dumps(data, indent=2, sort_keys=False) + "\n")
+
+
+def _read_manifest(study_dir: Path) -> dict[str, Any] | None:
+    """study.json with the journal replayed over it; None without one."""
+    path = study_dir / MANIFEST
+    if not path.is_file():
+        return None
+    try:
+        data = json.loads(path.read_text())
+    except (json.JSONDecodeError, UnicodeDecodeError) as err:
+        raise StudyError(f"{path} is not valid JSON: {err}") from None
+    if not isinstance(data, dict):
+        raise StudyError(f"{path} is not a study manifest (not a JSON object)")
+    points: dict[str, dict[str, Any]] = data.setdefault("points", {})
+    journal = study_dir / JOURNAL
+    if journal.is_file():
+        for line in journal.read_bytes().splitlines():
+            try:
+                change = json.loads(line)
+                name, fields = change["name"], change["fields"]
+            except (ValueError, KeyError, TypeError):
+                continue  # a line cut by a crash: the disk state tells the rest
+            points.setdefault(str(name), {}).update(fields)
+    return data
+
+
 class Manifest:
-    """The study state, ``STUDYDIR/study.json``."""
+    """The study state: ``STUDYDIR/study.json`` plus ``study.journal``."""
 
     def __init__(self, study_dir: Path, settings: dict[str, Any]) -> None:
         self.path = study_dir / MANIFEST
+        self.journal = study_dir / JOURNAL
         self.settings = settings
         self.points: dict[str, dict[str, Any]] = {}
+        self._journal_fd: int | None = None
 
     @classmethod
     def load_or_create(cls, study_dir: Path, settings: dict[str, Any]) -> Manifest:
         m = cls(study_dir, settings)
-        if m.path.is_file():
-            try:
-                old = json.loads(m.path.read_text())
-            except json.JSONDecodeError as err:
-                raise StudyError(f"{m.path} is not valid JSON: {err}") from None
+        old = _read_manifest(study_dir)
+        if old is not None:
             old_template = old.get("settings", {}).get("template")
             if old_template and old_template != settings.get("template"):
                 raise StudyError(
@@ -353,22 +480,38 @@ class Manifest:
         return m
 
     def update(self, name: str, **fields: Any) -> None:
-        entry = self.points.setdefault(name, {})
-        entry.update(fields)
-        entry["updated"] = time.strftime("%Y-%m-%dT%H:%M:%S")
-        self.save()
+        """Change a point's entry: one line appended to the journal."""
+        fields["updated"] = time.strftime("%Y-%m-%dT%H:%M:%S")
+        self.points.setdefault(name, {}).update(fields)
+        if not self.path.is_file():
+            self.save()
+            return
+        if self._journal_fd is None:
+            self._journal_fd = os.open(
+                self.journal, os.O_WRONLY | os.O_APPEND | os.O_CREAT, file_mode()
+            )
+        line = json.dumps({"name": name, "fields": fields}) + "\n"
+        os.write(self._journal_fd, line.encode())
 
     def save(self) -> None:
+        """Write study.json in full and empty the journal (compaction)."""
         write_json_atomic(
-            self.path, {"version": 1, "settings": self.settings, "points": self.points}
+            self.path, {"version": 2, "settings": self.settings, "points": self.points}
         )
+        self.close()
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(self.journal)
+
+    def close(self) -> None:
+        if self._journal_fd is not None:
+            os.close(self._journal_fd)
+            self._journal_fd = None
 
 
 def load_manifest(study_dir: Path) -> dict[str, Any]:
-    path = study_dir / MANIFEST
-    if not path.is_file():
+    data = _read_manifest(study_dir)
+    if data is None:
         raise StudyError(f"{study_dir} is not a study directory (no {MANIFEST})")
-    data: dict[str, Any] = json.loads(path.read_text())
     return data
 
 
@@ -391,16 +534,23 @@ def write_done_marker(case: Path, end: float) -> None:
     )
 
 
+def marked_end(case: Path) -> float | None:
+    """The end time of the done marker (None: no valid marker)."""
+    marker = case / DONE_MARKER
+    if not marker.is_file():
+        return None
+    try:
+        value = float(json.loads(marker.read_text()).get("end_time", math.nan))
+    except (json.JSONDecodeError, TypeError, ValueError, AttributeError, OSError):
+        return None
+    return value if math.isfinite(value) else None
+
+
 def is_done(case: Path, end: float) -> bool:
     """Finished: the marker for this end time, or the case reached it."""
-    marker = case / DONE_MARKER
-    if marker.is_file():
-        try:
-            marked = float(json.loads(marker.read_text()).get("end_time", math.nan))
-        except (json.JSONDecodeError, TypeError, ValueError):
-            marked = math.nan
-        if marked >= end - 1e-9 * max(1.0, abs(end)):
-            return True
+    marked = marked_end(case)
+    if marked is not None and marked >= end - 1e-9 * max(1.0, abs(end)):
+        return True
     return reached(outputs.latest_time(case), end)
 
 
@@ -408,6 +558,159 @@ def solver_started(case: Path) -> bool:
     """Whether the case has results beyond its start time (resumable)."""
     latest = outputs.latest_time(case)
     return latest is not None and latest > start_time(case)
+
+
+#: Where incomplete time directories are moved (OpenFOAM ignores the name)
+INCOMPLETE_DIR = "incomplete-times"
+
+
+def _time_files(directory: Path) -> dict[str, int]:
+    """The files of a time directory (relative paths) and their sizes."""
+    return {
+        p.relative_to(directory).as_posix(): p.stat().st_size
+        for p in directory.rglob("*")
+        if p.is_file()
+    }
+
+
+def _incomplete_reason(
+    files: dict[str, int], previous: dict[str, int] | None
+) -> str | None:
+    if "uniform/time" not in files:
+        return "no uniform/time"
+    empty = sorted(f for f, size in files.items() if size == 0)
+    if empty:
+        return f"empty {', '.join(empty[:3])}"
+    if previous is not None:
+        missing = sorted(set(previous) - set(files))
+        if missing:
+            more = f" and {len(missing) - 3} more" if len(missing) > 3 else ""
+            return (
+                f"{len(missing)} files fewer than the previous time "
+                f"(missing {', '.join(missing[:3])}{more})"
+            )
+    return None
+
+
+def incomplete_times(case: Path) -> list[tuple[str, str]]:
+    """The time directories after the newest complete one, newest first,
+    with the reason each is incomplete (a write cut by a kill or a full
+    disk).  A written time is complete when it has ``uniform/time`` and
+    every file of the previous written time, none of them empty; in a
+    decomposed case, when that holds in every processor directory.  The
+    start time (the initial conditions) is never judged.
+    """
+    roots = sorted(
+        (p for p in case.glob("processor*") if p.is_dir() and p.name[9:].isdigit()),
+        key=lambda p: int(p.name[9:]),
+    ) or [case]
+    start = start_time(case)
+    names: dict[float, str] = {}
+    for root in roots:
+        for t, d in outputs.time_dirs(root):
+            if t > start + 1e-12 * max(1.0, abs(start)):
+                names.setdefault(t, d.name)
+    times = sorted(names)
+    previous: list[dict[str, int] | None] = [None] * len(roots)
+    reasons: dict[float, str] = {}
+    for t in times:
+        why = None
+        current: list[dict[str, int]] = []
+        for k, root in enumerate(roots):
+            files = _time_files(root / names[t]) if (root / names[t]).is_dir() else {}
+            current.append(files)
+            r = _incomplete_reason(files, previous[k])
+            if r is not None and why is None:
+                why = r if root == case else f"{root.name}: {r}"
+        if why is None:
+            previous = list(current)
+            reasons.clear()  # a complete time: the earlier ones are history
+        else:
+            reasons[t] = why
+    return [(names[t], reasons[t]) for t in sorted(reasons, reverse=True)]
+
+
+def set_aside_incomplete_times(case: Path) -> list[str]:
+    """Move the incomplete time directories after the newest complete one to
+    ``CASE/incomplete-times/`` (never deleted); a message for each."""
+    moved = []
+    for name, why in incomplete_times(case):
+        roots = [p for p in case.glob("processor*") if p.is_dir()] or [case]
+        for root in roots:
+            src = root / name
+            if not src.exists():
+                continue
+            where = case / INCOMPLETE_DIR
+            if root != case:
+                where = where / root.name
+            where.mkdir(parents=True, exist_ok=True)
+            dst = where / name
+            k = 1
+            while dst.exists():
+                dst = where / f"{name}.{k}"
+                k += 1
+            os.rename(src, dst)
+        moved.append(f"incomplete time {name} ({why}) moved to {case / INCOMPLETE_DIR}")
+    return moved
+
+
+def averaging_start(case: Path) -> float | None:
+    """When the verdict's statistics start sampling: the ``timeStart`` of the
+    case's cohesive statistics function objects (``averageStart`` of
+    ``system/cohesiveStatistics`` as the tutorials set it); None when the
+    case does not say."""
+    verdict_objects = {"fluidizationRegime", "shearYieldRatio", "bedStatistics"}
+    starts: list[float] = []
+    sources = [case / "system/cohesiveStatistics", case / "system/controlDict"]
+    for path in sources:
+        if not path.is_file():
+            continue
+        try:
+            f = FoamFile(path)
+            top = {k: f.get(k) for k in f}
+        except Exception:  # noqa: BLE001 - a dictionary foamlib cannot parse
+            continue
+        default = top.get("averageStart")
+        functions = top.get("functions")
+        blocks = dict(top)
+        if path.name == "controlDict":
+            blocks = dict(functions) if isinstance(functions, dict) else {}
+        for name, block in blocks.items():
+            if not isinstance(block, dict):
+                continue
+            kind = block.get("type", name)
+            if kind not in verdict_objects and name not in verdict_objects:
+                continue
+            value = block.get("timeStart")
+            if isinstance(value, str) and value.startswith("$"):
+                value = top.get(value[1:])
+            if isinstance(value, int | float):
+                starts.append(float(value))
+        if isinstance(default, int | float) and not starts:
+            starts.append(float(default))
+    return max(starts) if starts else None
+
+
+def check_study_dir(study_dir: Path, template: Path) -> None:
+    """A study directory the tools can run in, and not inside the template."""
+    sd = study_dir.resolve()
+    tpl = template.resolve()
+    if sd == tpl or tpl in sd.parents:
+        raise StudyError(
+            f"--study-dir {study_dir} is inside the template {tpl}: the template "
+            "is copied into the study directory, which would copy itself; "
+            "choose a directory outside the template"
+        )
+    bad = [c for c in str(sd) if c.isspace() or c in "\"'$`\\;#"]
+    if bad:
+        shown = " ".join(repr(c) for c in sorted(set(bad)))
+        raise StudyError(
+            f"--study-dir {sd}: the path has {shown}"
+            ", which OpenFOAM's dictionaries and run scripts cannot take (blockMesh "
+            "and RunFunctions fail): choose a path without spaces or quotes"
+        )
+    if sd.exists() and not sd.is_dir():
+        raise StudyError(f"--study-dir {sd} exists and is not a directory")
 
 
 # ---------------------------------------------------------------------------
@@ -430,8 +733,10 @@ CSV_COLUMNS = (
     "Theta_mean",
     "variance_axial",
     "variance_lateral",
+    "end_time",
     "latest_time",
     "message",
+    "warnings",
 )
 
 
@@ -449,11 +754,19 @@ def point_record(
     return record
 
 
-def _csv_value(value: Any) -> Any:
+#: Columns written exactly (as in the point names), not to 6 digits
+EXACT_COLUMNS = frozenset({"N_Bo", "alphaCoh1", "uByUmf", "end_time", "latest_time"})
+
+
+def _csv_value(value: Any, exact: bool = False) -> Any:
     if value is None:
         return ""
+    if isinstance(value, float) and exact:
+        return format_value(value)
     if isinstance(value, float):
         return f"{value:.6g}"
+    if isinstance(value, list):
+        return "; ".join(str(v) for v in value)
     return value
 
 
@@ -463,18 +776,14 @@ def write_reports(
     write_json_atomic(
         study_dir / "regime-map.json", {"settings": settings, "points": records}
     )
-    fd, tmp = tempfile.mkstemp(prefix=".regime-map.csv.", dir=study_dir)
-    try:
-        with os.fdopen(fd, "w", newline="") as f:
-            writer = csv.DictWriter(f, fieldnames=CSV_COLUMNS, extrasaction="ignore")
-            writer.writeheader()
-            for rec in records:
-                writer.writerow({k: _csv_value(rec.get(k)) for k in CSV_COLUMNS})
-        os.replace(tmp, study_dir / "regime-map.csv")
-    except BaseException:
-        with contextlib.suppress(FileNotFoundError):
-            os.unlink(tmp)
-        raise
+    out = io.StringIO(newline="")
+    writer = csv.DictWriter(out, fieldnames=CSV_COLUMNS, extrasaction="ignore")
+    writer.writeheader()
+    for rec in records:
+        writer.writerow(
+            {k: _csv_value(rec.get(k), k in EXACT_COLUMNS) for k in CSV_COLUMNS}
+        )
+    write_text_atomic(study_dir / "regime-map.csv", out.getvalue())
 
 
 def iter_point_dirs(study_dir: Path) -> Iterator[Path]:

@@ -56,12 +56,15 @@ def summary_lines(
     elif r.regime == "unknown":
         lines.append(("regime", "n/a (" + "; ".join(r.reasons) + ")"))
     else:
-        lines.append(("regime", f"{r.regime} (classified: {'; '.join(r.reasons)})"))
+        why = r.reasons + [e for e in r.errors if e.startswith("regime.dat:")]
+        lines.append(("regime", f"{r.regime} (classified: {'; '.join(why)})"))
     for label, attr, files, fmt in _QUANTITIES:
         value = getattr(r, attr)
         lines.append(
             (label, fmt.format(value) if value is not None else _missing(r, files))
         )
+    for warning in r.warnings:
+        lines.append(("warning", warning))
     wall, logs = wall_time(case)
     lines.append(("wall time", wall))
     lines.append(
