@@ -605,7 +605,9 @@ def test_interrupt_and_resume(tmp_path: Path) -> None:
     unstarted: list[str] = []  # cut before their first write
     for name in cut:
         case = study_dir / name
-        latest = outputs.latest_time(case)
+        # the newest complete time (a kill may cut the write of the last one)
+        cut_writes = {float(t) for t, _ in study.incomplete_times(case)}
+        latest = max(t for t in outputs.time_directories(case) if t not in cut_writes)
         assert latest is not None and latest < 1
         if latest > 0:
             before[name] = (
@@ -1579,3 +1581,18 @@ def test_ranks_per_point_must_be_a_positive_integer(tmp_path: Path, bad: str) ->
     assert proc.returncode == 2 and "--ranks-per-point" in proc.stderr
     assert "Traceback" not in proc.stderr
     assert not (tmp_path / "regimeMap").exists()
+
+
+@pytest.mark.slow
+def test_tally_of_bad_inputs_has_no_crash_and_nothing_silent() -> None:
+    """tests/studytool/tally.py: 53 bad inputs, faults and interruptions."""
+    proc = subprocess.run(
+        [sys.executable, str(FAKE / "tally.py"), "-v"],
+        capture_output=True,
+        text=True,
+        timeout=900,
+        check=False,
+    )
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    last = proc.stdout.strip().splitlines()[-1]
+    assert last.endswith("crash 0, silent 0"), proc.stdout
