@@ -1168,6 +1168,43 @@ def test_solvers_of_a_killed_tool_are_ended_and_the_state_corrected(
     assert not (study_dir / procs.LOCK_FILE).exists()
 
 
+def test_lock_checks_the_start_time_of_its_pid(tmp_path: Path) -> None:
+    lock = tmp_path / procs.LOCK_FILE
+    owner = os.getppid()  # alive: pytest's parent
+    start = procs.start_time(owner)
+    assert start is not None
+    lock.write_text(json.dumps({"pid": owner, "start": start, "since": "x"}))
+    with pytest.raises(procs.LockError, match=f"PID {owner}"):
+        procs.StudyLock(tmp_path).acquire()
+    # the same PID with another start time is another process: a stale lock
+    lock.write_text(json.dumps({"pid": owner, "start": start + 1, "since": "x"}))
+    with procs.StudyLock(tmp_path):
+        assert json.loads(lock.read_text())["pid"] == os.getpid()
+    assert not lock.exists()
+
+
+def test_incomplete_times_of_a_decomposed_case(tmp_path: Path) -> None:
+    case = tmp_path / "c"
+    shutil.copytree(TEMPLATE, case)
+    for k in (0, 1):
+        for t in ("0.25", "0.5"):
+            d = case / f"processor{k}/{t}"
+            (d / "uniform").mkdir(parents=True)
+            (d / "alpha.particles").write_text("x")
+            (d / "U").write_text("x")
+            (d / "uniform/time").write_text("x")
+    (case / "processor1/0.5/U").unlink()  # cut on one rank
+    assert study.incomplete_times(case) == [
+        ("0.5", "processor1: 1 files fewer than the previous time (missing U)")
+    ]
+    moved = study.set_aside_incomplete_times(case)
+    assert len(moved) == 1 and "incomplete time 0.5" in moved[0]
+    for k in (0, 1):
+        assert outputs.time_directories(case / f"processor{k}") == [0.25]
+        assert (case / f"incomplete-times/processor{k}/0.5/alpha.particles").is_file()
+    assert study.incomplete_times(case) == []
+
+
 def _partial_time(case: Path, name: str) -> None:
     """A time directory cut during its write: fields, no uniform/time."""
     (case / name).mkdir()

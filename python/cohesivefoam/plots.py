@@ -26,7 +26,7 @@ from matplotlib.ticker import FixedLocator, FuncFormatter, NullLocator  # noqa: 
 
 from cohesivefoam import outputs  # noqa: E402
 from cohesivefoam.regimes import REGIMES, UNKNOWN  # noqa: E402
-from cohesivefoam.study import StudyError, format_value  # noqa: E402
+from cohesivefoam.study import StudyError  # noqa: E402
 
 LABEL_NBO = r"Bond number $N_\mathrm{Bo}$"
 LABEL_ALPHA = r"tensile prefactor $\alpha_\mathrm{coh,1}$"
@@ -44,6 +44,11 @@ STYLE: dict[str, tuple[str, str, str]] = {
 }
 
 FORMATS = ("png", "svg")
+
+
+def format_value(x: float) -> str:
+    """A value on a tick or in a title: 6 digits (the point names have 12)."""
+    return f"{x:g}"
 
 
 def load_records(study_dir: Path) -> list[dict[str, Any]]:

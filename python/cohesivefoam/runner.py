@@ -338,8 +338,8 @@ def set_subdomains(case: Path, ranks: int) -> None:
         raise StudyError(f"--ranks {ranks} needs {dict_path}")
     entries: dict[str, float | str] = {"numberOfSubdomains": ranks}
     method = study.FoamFile(dict_path).get("method")
-    if method in ("simple", "hierarchical"):
-        entries["method"] = "scotch"  # their coefficients fix the count
+    if method in ("simple", "hierarchical", "manual"):
+        entries["method"] = "metis"  # their coefficients fix the count
     study.set_entries(dict_path, entries)
 
 
@@ -594,6 +594,7 @@ class StudyRunner:
                     "ending the processes a killed cohesivefoam left running: PID "
                     + ", ".join(str(p) for p in left),
                 )
+                self._cancel_slurm_job(case)
                 alive = procs.end_processes(left)
                 if alive:
                     raise StudyError(
@@ -612,6 +613,17 @@ class StudyRunner:
                 )
             else:
                 self.manifest.update(name, session=None)
+
+    @staticmethod
+    def _cancel_slurm_job(case: Path) -> None:
+        """The job of an orphaned ``sbatch --wait``: ending sbatch does not
+        end its job, which would run beside the rerun's."""
+        log = case / "log.sbatch"
+        if not log.is_file() or shutil.which("scancel") is None:
+            return
+        job = log.read_text(errors="replace").strip().split(";")[0]
+        if job.isdigit():
+            subprocess.run(["scancel", job], check=False)
 
     # -- running ------------------------------------------------------------
     async def _exec(self, argv: list[str], case: Path, log: str, point: str) -> int:
@@ -645,9 +657,7 @@ class StudyRunner:
         self, proc: asyncio.subprocess.Process, case: Path, log: str
     ) -> None:
         if self.o.slurm is not None:
-            job = (case / log).read_text(errors="replace").strip().split(";")[0]
-            if job.isdigit() and shutil.which("scancel"):
-                subprocess.run(["scancel", job], check=False)
+            self._cancel_slurm_job(case)
         for sig, wait in ((signal.SIGTERM, 10.0), (signal.SIGKILL, 5.0)):
             with contextlib.suppress(ProcessLookupError):
                 os.killpg(proc.pid, sig)
