@@ -56,7 +56,8 @@ def summary_lines(
     elif r.regime == "unknown":
         lines.append(("regime", "n/a (" + "; ".join(r.reasons) + ")"))
     else:
-        lines.append(("regime", f"{r.regime} (classified: {'; '.join(r.reasons)})"))
+        why = r.reasons + [e for e in r.errors if e.startswith("regime.dat:")]
+        lines.append(("regime", f"{r.regime} (classified: {'; '.join(why)})"))
     if r.window:
         w = r.window
         lines.append(
@@ -78,6 +79,8 @@ def summary_lines(
         elif r.window:
             text += " ± n/a (fewer than 2 batches)"
         lines.append((label, text))
+    for warning in r.warnings:
+        lines.append(("warning", warning))
     wall, logs = wall_time(case)
     lines.append(("wall time", wall))
     lines.append(
