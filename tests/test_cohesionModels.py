@@ -67,6 +67,7 @@ def evaluate(
     model: str = "Gu",
     alpha_max: float = ALPHA_MAX,
     check: bool = True,
+    model_body: str | None = None,
 ) -> dict[str, np.ndarray] | str:
     n = len(alpha)
     theta = [1e-3] * n if theta is None else theta
@@ -82,8 +83,12 @@ def evaluate(
         "FoamFile { version 2.0; format ascii; class dictionary;"
         " object cohesionTestDict; }\n"
         f"alphaMax {alpha_max};\nrho {RHO};\nd {D};\ng {G};\n"
-        f"model {{ cohesionModel {model}; GuCoeffs {{ {coeffs} }} }}\n"
-        f"alpha {fmt(alpha)};\nTheta {fmt(theta)};\ngammaDot {fmt(gamma_dot)};\n"
+        + (
+            f"model {{ {model_body} }}\n"
+            if model_body is not None
+            else f"model {{ cohesionModel {model}; GuCoeffs {{ {coeffs} }} }}\n"
+        )
+        + f"alpha {fmt(alpha)};\nTheta {fmt(theta)};\ngammaDot {fmt(gamma_dot)};\n"
     )
     proc = foam(["Test-cohesionModels"], cwd=case, check=check)
     if not check:
@@ -330,3 +335,95 @@ def test_annotated_dictionary_is_valid(foam: Runner, case: Path) -> None:
     out = evaluate(foam, case, [0.3, 0.55], coeffs=coeffs)
     assert isinstance(out, dict)
     assert out["pT"][0] == pytest.approx(-3e-3 * sigma_c(960) * 0.09, rel=1e-12)
+
+
+# -- Strict dictionaries (issue 14) ------------------------------------------
+
+
+def fatal(foam: Runner, case: Path, model_body: str) -> str:
+    message = evaluate(foam, case, [0.3], model_body=model_body, check=False)
+    assert isinstance(message, str)
+    assert "FOAM FATAL IO ERROR" in message, message
+    assert "cohesionTestDict" in message  # the dictionary is named
+    return message
+
+
+@pytest.mark.parametrize(
+    "body",
+    [
+        "cohesionmodel Gu; GuCoeffs { N_Bo 960; }",  # misspelled
+        "GuCoeffs { N_Bo 960; }",  # missing
+    ],
+)
+def test_cohesion_model_is_required(foam: Runner, case: Path, body: str) -> None:
+    """Before: exit 0 and 'Selecting cohesionModel none', a run without
+    cohesion.  Now an error naming the entry and the valid types."""
+    message = fatal(foam, case, body)
+    assert "Entry 'cohesionModel' is missing" in message
+    assert "(Gu none)" in message
+
+
+@pytest.mark.parametrize(
+    ("coeffs", "unknown", "hint"),
+    [
+        ("N_Bo 960; alphacoh1 0.5;", "'alphacoh1'", "did you mean 'alphaCoh1'?"),
+        ("N_Bo 960; jamming capped;", "'jamming'", "jammingLimit"),
+        ("N_Bo 960; note { a 1; }", "'note'", "'notes' (ignored"),
+    ],
+)
+def test_unknown_gu_coefficient(
+    foam: Runner, case: Path, coeffs: str, unknown: str, hint: str
+) -> None:
+    """Before: the misspelled coefficient was ignored and the default used."""
+    message = fatal(foam, case, f"cohesionModel Gu; GuCoeffs {{ {coeffs} }}")
+    assert f"Unknown entry {unknown}" in message, message
+    assert hint in message
+    # every valid entry is listed
+    for key in ("N_Bo", "Fmax", "alphaCoh1", "alphaCoh2", "lambertW", "shearStress"):
+        assert key in message
+
+
+def test_notes_are_ignored(foam: Runner, case: Path) -> None:
+    """The documented opt-out: a 'notes' entry, of any kind, is ignored (the
+    alpha_coh,1 inside it does not replace the default 3e-3)."""
+    out = evaluate(
+        foam,
+        case,
+        [0.3],
+        coeffs='N_Bo 960; notes { alphaCoh1 0.5; source "Table 5"; }',
+    )
+    assert isinstance(out, dict)
+    assert out["pT"][0] == pytest.approx(-3e-3 * sigma_c(960) * 0.09, rel=1e-12)
+    out = evaluate(foam, case, [0.3], coeffs='N_Bo 960; notes "tried 0.5 too";')
+    assert isinstance(out, dict)
+
+
+def test_misspelled_gu_coeffs(foam: Runner, case: Path) -> None:
+    """Before: "Give exactly one of 'N_Bo' ... neither is given", although
+    N_Bo was given (in the misspelled sub-dictionary)."""
+    message = fatal(foam, case, "cohesionModel Gu; Gucoeffs { N_Bo 960; }")
+    assert "needs the sub-dictionary GuCoeffs" in message
+    assert "misspelled as 'Gucoeffs'" in message
+    assert "neither" not in message
+
+
+@pytest.mark.parametrize("key", ["N_Bo", "Fmax"])
+def test_strength_bound_is_stated(foam: Runner, case: Path, key: str) -> None:
+    """Before: N_Bo 1e300 was refused with "valid is N_Bo >= 0", which it
+    satisfies.  The message states the bound that is enforced, and at the
+    bound the closures are finite."""
+    message = fatal(foam, case, f"cohesionModel Gu; GuCoeffs {{ {key} 1e300; }}")
+    assert f"{key} >= 0 and {key} <= 1e+15" in message, message
+    alpha = [0.0, 0.3, 0.55, 0.599999, 0.6, 0.62]
+    for extra in ("", "alphaCoh1 10; jammingLimit unlimited; lambertW exact;"):
+        out = evaluate(
+            foam,
+            case,
+            alpha,
+            [0.0, 1e-3, 1.0, 0.0, 0.0, 0.0],
+            [0.0] * 6,
+            coeffs=f"{key} 1e15; {extra}",
+        )
+        assert isinstance(out, dict)
+        for name, values in out.items():
+            assert np.all(np.isfinite(values)), (extra, name, values)

@@ -11,6 +11,8 @@
 #include "twoPhaseSystem.H"
 #include "fvOptions.H"
 #include "uniformDimensionedFields.H"
+#include "strictEntries.H"
+#include "restartState.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -26,7 +28,8 @@ Foam::RASModels::cohesiveKineticTheoryModel::phaseField
     const word& name,
     const dimensionSet& dims,
     const IOobject::writeOption wOpt,
-    const bool readIfPresent
+    const bool readIfPresent,
+    const char* consequence
 ) const
 {
     IOobject io
@@ -42,6 +45,11 @@ Foam::RASModels::cohesiveKineticTheoryModel::phaseField
     {
         Info<< "Reading " << io.name() << " for an exact restart" << endl;
         return volScalarField(io, U_.mesh());
+    }
+
+    if (readIfPresent && restartState::writtenByRun(U_.time()))
+    {
+        restartState::warnMissing(io, consequence);
     }
 
     io.readOpt() = IOobject::NO_READ;
@@ -82,6 +90,88 @@ Foam::RASModels::cohesiveKineticTheoryModel::bulkViscosity
     return
         (4.0/3.0)*sqr(alpha)*da*gs0_*(1.0 + e_)*ThetaSqrt
        /sqrt(constant::mathematical::pi);
+}
+
+
+void Foam::RASModels::cohesiveKineticTheoryModel::checkCoeffs() const
+{
+    using namespace strictEntries;
+
+    // The user's dictionary, not coeffDict_: RASModel::read() merges the
+    // whole RAS dictionary into coeffDict_ (it looks for
+    // cohesiveKineticTheoryCoeffs, finds none and takes RAS itself)
+    const dictionary& dict =
+        this->subDict("RAS").subDict(word("kineticTheory") + "Coeffs");
+
+    checkKnownEntries
+    (
+        dict,
+        {
+            // the stock kinetic theory's
+            "equilibrium", "e", "alphaMax", "alphaMinFriction",
+            "residualAlpha", "maxNut", "viscosityModel", "conductivityModel",
+            "radialModel", "granularPressureModel", "frictionalStressModel",
+            // the cohesion entries
+            "cohesionModel", "writeDiagnostics"
+        },
+        "RASModel " + typeName,
+        wordRes({wordRe(".*Coeffs", wordRe::REGEX)}),
+        "the sub-models' <model>Coeffs sub-dictionaries"
+    );
+
+    // Restitution: 0 (perfectly inelastic) to 1 (elastic)
+    checkRange(dict, "e", e_.value(), bounds(0, false, 1, false));
+    checkRange
+    (
+        dict, "alphaMax", alphaMax_.value(), bounds(0, true, 1, true)
+    );
+    checkRange
+    (
+        dict, "alphaMinFriction", alphaMinFriction_.value(),
+        bounds(0, false, alphaMax_.value(), true), "", " (alphaMax)"
+    );
+    checkRange
+    (
+        dict, "residualAlpha", residualAlpha_.value(),
+        bounds(0, true, alphaMax_.value(), true), "", " (alphaMax)"
+    );
+    checkRange(dict, "maxNut", maxNut_.value(), bounds::above(0));
+
+    // The selected frictional model's coefficients that have a physical
+    // range (JohnsonJackson, Schaeffer, JohnsonJacksonSchaeffer)
+    const dictionary* fricPtr = dict.findDict
+    (
+        dict.get<word>("frictionalStressModel") + "Coeffs"
+    );
+    if (fricPtr)
+    {
+        const dictionary& fric = *fricPtr;
+        scalar value = 0;
+        if (fric.readIfPresent("phi", value))
+        {
+            checkRange
+            (
+                fric, "phi", value, bounds(0, true, 90, true), "", "",
+                "angle of internal friction [degrees]"
+            );
+        }
+        if (fric.readIfPresent("alphaDeltaMin", value))
+        {
+            checkRange(fric, "alphaDeltaMin", value, bounds(0, true, 1, true));
+        }
+        if (fric.readIfPresent("Fr", value))
+        {
+            checkRange(fric, "Fr", value, bounds::atLeast(0));
+        }
+        if (fric.readIfPresent("eta", value))
+        {
+            checkRange(fric, "eta", value, bounds::above(0));
+        }
+        if (fric.readIfPresent("p", value))
+        {
+            checkRange(fric, "p", value, bounds::atLeast(0));
+        }
+    }
 }
 
 
@@ -435,15 +525,36 @@ Foam::RASModels::cohesiveKineticTheoryModel::cohesiveKineticTheoryModel
     // momentum equations and wall conditions: written, and read back when
     // present, so that a restart continues exactly (a fresh start has none
     // and begins, as the stock model does, with zero)
-    lambda_(phaseField("lambda", dimViscosity, IOobject::AUTO_WRITE, true)),
-    gs0_(phaseField("gs0", dimless, IOobject::AUTO_WRITE, true)),
+    lambda_
+    (
+        phaseField
+        (
+            "lambda", dimViscosity, IOobject::AUTO_WRITE, true,
+            "the first momentum equations have no bulk viscosity"
+        )
+    ),
+    gs0_
+    (
+        phaseField
+        (
+            "gs0", dimless, IOobject::AUTO_WRITE, true,
+            "the first wall conditions see a zero radial distribution"
+        )
+    ),
     kappa_
     (
         phaseField("kappa", dimensionSet(1, -1, -1, 0, 0), IOobject::NO_WRITE)
     ),
     nuFric_(phaseField("nuFric", dimViscosity, IOobject::AUTO_WRITE)),
     // the heat transport of the first step after a restart needs it (mut)
-    nuCoh_(phaseField("nuCoh", dimViscosity, IOobject::AUTO_WRITE, true)),
+    nuCoh_
+    (
+        phaseField
+        (
+            "nuCoh", dimViscosity, IOobject::AUTO_WRITE, true,
+            "the first heat transport counts the cohesive viscosity"
+        )
+    ),
     sigmaC_(phaseField("sigmaC", dimPressure, IOobject::NO_WRITE)),
 
     ps_(phaseField("ps", dimPressure, IOobject::NO_WRITE)),
@@ -454,14 +565,9 @@ Foam::RASModels::cohesiveKineticTheoryModel::cohesiveKineticTheoryModel
     Rtau_(phaseField("Rtau", dimless, IOobject::NO_WRITE)),
     gammaDot_(phaseField("gammaDot", inv(dimTime), IOobject::NO_WRITE))
 {
-    if (alphaMinFriction_.value() >= alphaMax_.value())
-    {
-        FatalIOErrorInFunction(coeffDict_)
-            << "Entry 'alphaMinFriction' = " << alphaMinFriction_.value()
-            << " in " << coeffDict_.name() << " is out of range: valid is"
-            << " alphaMinFriction < alphaMax (= " << alphaMax_.value() << ')'
-            << exit(FatalIOError);
-    }
+    // Unknown entries (typos) first, then the ranges: a misspelled
+    // 'cohesionModel' is reported as such, not as a missing entry
+    checkCoeffs();
 
     cohesionModel_ =
         kineticTheoryModels::cohesionModel::New(coeffDict_, alphaMax_);
@@ -506,6 +612,7 @@ bool Foam::RASModels::cohesiveKineticTheoryModel::read()
     alphaMinFriction_.readIfPresent(coeffDict());
     writeDiagnostics_ =
         coeffDict().getOrDefault<Switch>("writeDiagnostics", false);
+    checkCoeffs();
 
     viscosityModel_->read();
     conductivityModel_->read();

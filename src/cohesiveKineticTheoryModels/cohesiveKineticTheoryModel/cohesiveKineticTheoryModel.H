@@ -80,6 +80,21 @@ Usage
     and libs ("libcohesiveKineticTheoryModels.so"); in controlDict.
     An annotated dictionary is etc/caseDicts/cohesiveKineticTheory.
 
+    Input checks (Foam::strictEntries): cohesionModel is required; an entry
+    of kineticTheoryCoeffs other than the stock ones, cohesionModel,
+    writeDiagnostics, the sub-models' <model>Coeffs sub-dictionaries and
+    'notes' (ignored, for users' notes) is a fatal error listing the valid
+    ones; and, on construction and on every re-read,
+        0 <= e <= 1,  0 < alphaMax < 1,  0 <= alphaMinFriction < alphaMax,
+        0 < residualAlpha < alphaMax,  maxNut > 0,
+    and in the selected frictional model's coefficients (when present)
+        0 < phi < 90 [degrees],  0 < alphaDeltaMin < 1,  Fr >= 0,  eta > 0,
+        p >= 0.
+
+    Restarts: lambda, gs0 and nuCoh are read back when present; a start
+    from a time written by a run (uniform/time) without them warns, naming
+    the file and what changes (Foam::restartState).
+
 SourceFiles
     cohesiveKineticTheoryModel.C
 
@@ -192,14 +207,19 @@ class cohesiveKineticTheoryModel
     // Private Member Functions
 
         //- A field of this phase named <name>.<phase>, zero or, with
-        //  readIfPresent, read from the time directory when there
+        //  readIfPresent, read from the time directory when there; a
+        //  restart without it warns, saying the consequence
         volScalarField phaseField
         (
             const word& name,
             const dimensionSet& dims,
             const IOobject::writeOption wOpt,
-            const bool readIfPresent = false
+            const bool readIfPresent = false,
+            const char* consequence = ""
         ) const;
+
+        //- Fatal for unknown entries and coefficients out of range
+        void checkCoeffs() const;
 
         //- |g| from the registry
         dimensionedScalar magG() const;

@@ -5,6 +5,7 @@
 #include "GuCohesion.H"
 #include "mathematicalConstants.H"
 #include "addToRunTimeSelectionTable.H"
+#include "strictEntries.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -31,82 +32,118 @@ Foam::kineticTheoryModels::cohesionModels::Gu::jammingLimitTypeNames
 });
 
 
+const Foam::scalar
+Foam::kineticTheoryModels::cohesionModels::Gu::maxStrength = 1e15;
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::scalar Foam::kineticTheoryModels::cohesionModels::Gu::readBounded
-(
-    const word& key,
-    const scalar deflt,
-    const scalar lower,
-    const bool strictLower,
-    const scalar upper
-) const
+const Foam::dictionary&
+Foam::kineticTheoryModels::cohesionModels::Gu::coeffsDict() const
 {
-    const scalar value = coeffs_.getOrDefault<scalar>(key, deflt);
+    const word name(typeName + "Coeffs");
+    const dictionary* coeffsPtr = dict_.findDict(name);
 
-    const bool ok =
-        (strictLower ? value > lower : value >= lower) && value <= upper;
-
-    if (!ok)
+    if (!coeffsPtr)
     {
-        FatalIOErrorInFunction(coeffs_)
-            << "Entry '" << key << "' = " << value << " in "
-            << coeffs_.name() << " is out of range: valid is "
-            << key << (strictLower ? " > " : " >= ") << lower;
-        if (upper < GREAT)
+        FatalIOErrorInFunction(dict_)
+            << "cohesionModel " << typeName << " needs the sub-dictionary "
+            << name << " (N_Bo or Fmax and the prefactors) in "
+            << dict_.name() << "; it has no entry " << name;
+        for (const entry& e : dict_)
         {
-            FatalIOError<< " and " << key << " <= " << upper;
+            if (stringOps::lower(e.keyword()) == stringOps::lower(name))
+            {
+                FatalIOError<< " (misspelled as '" << e.keyword() << "'?)";
+            }
         }
         FatalIOError<< exit(FatalIOError);
     }
 
-    return value;
+    return *coeffsPtr;
 }
 
 
 void Foam::kineticTheoryModels::cohesionModels::Gu::readCoeffs()
 {
-    const bool hasBond = coeffs_.found("N_Bo");
-    const bool hasFmax = coeffs_.found("Fmax");
+    using namespace strictEntries;
+
+    const dictionary& coeffs = coeffsDict();
+
+    checkKnownEntries
+    (
+        coeffs,
+        {
+            "N_Bo", "Fmax", "alphaCoh1", "alphaCoh2", "alphaCoh3", "aW",
+            "alphaA", "alphaC", "delta", "gammaDotSmall", "fPhiCoeffs",
+            "lambertW", "jammingLimit", "shearStress", "scaleBulkViscosity"
+        },
+        "cohesionModel " + typeName
+    );
+
+    const bool hasBond = coeffs.found("N_Bo");
+    const bool hasFmax = coeffs.found("Fmax");
 
     if (hasBond == hasFmax)
     {
-        FatalIOErrorInFunction(coeffs_)
+        FatalIOErrorInFunction(coeffs)
             << "Give exactly one of 'N_Bo' (Bond number, >= 0) or 'Fmax'"
-            << " (maximum cohesive force [N], >= 0) in " << coeffs_.name()
+            << " (maximum cohesive force [N], >= 0) in " << coeffs.name()
             << (hasBond ? "; both are given" : "; neither is given")
             << exit(FatalIOError);
     }
 
+    // The cohesion strength has a numerical upper bound, far above every
+    // powder (the study's N_Bo are <= 3840), so that sigma_c and the
+    // closures built on it stay finite (tested at the bound)
+    const bounds strength(0, false, maxStrength, false);
+    const string strengthReason("the upper bound is numerical");
+
     useBond_ = hasBond;
     if (useBond_)
     {
-        NBo_ = readBounded("N_Bo", 0, 0, false);
+        NBo_ = readBounded(coeffs, "N_Bo", strength, strengthReason);
     }
     else
     {
-        Fmax_.value() = readBounded("Fmax", 0, 0, false);
+        Fmax_.value() = readBounded(coeffs, "Fmax", strength, strengthReason);
     }
 
-    alphaCoh1_ = readBounded("alphaCoh1", 3e-3, 0, false);
-    alphaCoh2_ = readBounded("alphaCoh2", 3e-3, 0, false);
-    alphaCoh3_ = readBounded("alphaCoh3", 1, 0, false);
-    aW_ = readBounded("aW", 1, 0, true);
-    alphaC_.value() = readBounded("alphaC", 0.6, 0, true, alphaMax_.value());
-    alphaA_.value() = readBounded("alphaA", 0.5, 0, true);
+    alphaCoh1_ = readBounded(coeffs, "alphaCoh1", 3e-3, bounds::atLeast(0));
+    alphaCoh2_ = readBounded(coeffs, "alphaCoh2", 3e-3, bounds::atLeast(0));
+    alphaCoh3_ = readBounded(coeffs, "alphaCoh3", 1, bounds::atLeast(0));
+    aW_ = readBounded(coeffs, "aW", 1, bounds::above(0));
+
+    alphaC_.value() = 0.6;
+    if (coeffs.readIfPresent("alphaC", alphaC_.value()))
+    {
+        checkRange
+        (
+            coeffs, "alphaC", alphaC_.value(),
+            bounds(0, true, alphaMax_.value(), false), "", " (alphaMax)"
+        );
+    }
+
+    alphaA_.value() = 0.5;
+    if (coeffs.readIfPresent("alphaA", alphaA_.value()))
+    {
+        checkRange(coeffs, "alphaA", alphaA_.value(), bounds::above(0));
+    }
     if (!(alphaA_.value() < alphaC_.value()))
     {
-        FatalIOErrorInFunction(coeffs_)
+        FatalIOErrorInFunction(coeffs)
             << "Entry 'alphaA' = " << alphaA_.value() << " in "
-            << coeffs_.name() << " is out of range: valid is"
+            << coeffs.name() << " is out of range: valid is"
             << " 0 < alphaA < alphaC (alphaC = " << alphaC_.value()
             << ", alphaMax = " << alphaMax_.value() << ')'
             << exit(FatalIOError);
     }
-    delta_.value() = readBounded("delta", 1e-6, 0, true, 0.1);
-    gammaDotSmall_.value() = readBounded("gammaDotSmall", 1e-6, 0, true);
+    delta_.value() =
+        readBounded(coeffs, "delta", 1e-6, bounds(0, true, 0.1, false));
+    gammaDotSmall_.value() =
+        readBounded(coeffs, "gammaDotSmall", 1e-6, bounds::above(0));
 
-    fPhiCoeffs_ = coeffs_.getOrDefault<FixedList<scalar, 4>>
+    fPhiCoeffs_ = coeffs.getOrDefault<FixedList<scalar, 4>>
     (
         "fPhiCoeffs",
         FixedList<scalar, 4>({5e-4, 4.8e-3, -2.15e-2, 2.49e-2})
@@ -114,17 +151,17 @@ void Foam::kineticTheoryModels::cohesionModels::Gu::readCoeffs()
 
     lambertW_ = lambertW::methodNames.getOrDefault
     (
-        "lambertW", coeffs_, lambertW::method::winitzki
+        "lambertW", coeffs, lambertW::method::winitzki
     );
     jammingLimit_ = jammingLimitTypeNames.getOrDefault
     (
-        "jammingLimit", coeffs_, jammingLimitType::capped
+        "jammingLimit", coeffs, jammingLimitType::capped
     );
     shearStress_ = shearStressTypeNames.getOrDefault
     (
-        "shearStress", coeffs_, shearStressType::kinetic
+        "shearStress", coeffs, shearStressType::kinetic
     );
-    scaleBulkViscosity_ = coeffs_.getOrDefault<bool>
+    scaleBulkViscosity_ = coeffs.getOrDefault<bool>
     (
         "scaleBulkViscosity", false
     );
@@ -183,7 +220,6 @@ Foam::kineticTheoryModels::cohesionModels::Gu::Gu
 )
 :
     cohesionModel(dict, alphaMax),
-    coeffs_(dict.optionalSubDict(typeName + "Coeffs")),
     useBond_(true),
     NBo_(0),
     Fmax_("Fmax", dimForce, Zero),

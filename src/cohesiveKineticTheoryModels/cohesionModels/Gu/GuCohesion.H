@@ -68,7 +68,8 @@ Usage
         cohesionModel   Gu;
         GuCoeffs
         {
-            N_Bo            960;      // Bond number (>= 0); or Fmax [N], not both
+            N_Bo            960;      // Bond number (0 <= N_Bo <= 1e15);
+                                      // or Fmax [N] (same bounds), not both
             alphaCoh1       3e-3;     // tensile prefactor (>= 0)
             alphaCoh2       3e-3;     // force-chain prefactor (>= 0)
             alphaCoh3       1;        // dissipation prefactor (>= 0)
@@ -82,8 +83,13 @@ Usage
             jammingLimit    capped;   // capped | unlimited
             shearStress     kinetic;  // kinetic | total  (diagnostic R_tau)
             scaleBulkViscosity off;   // scale Lun's bulk viscosity too
+            notes           { }       // anything: ignored (your notes)
         }
     \endverbatim
+    GuCoeffs is required.  Any other entry in it is an error that lists the
+    valid ones (Foam::strictEntries), so that a typo cannot silently leave a
+    default in place; keep remarks in 'notes'.  Each range above is checked
+    as written.
 
     References:
     \verbatim
@@ -133,13 +139,14 @@ public:
 
     static const Enum<jammingLimitType> jammingLimitTypeNames;
 
+    //- Upper bound of N_Bo and of Fmax [N] (numerical: sigma_c and the
+    //  closures stay finite; no powder comes near it)
+    static const scalar maxStrength;
+
 
 private:
 
     // Private Data
-
-        //- GuCoeffs sub-dictionary
-        const dictionary& coeffs_;
 
         //- Cohesion given as Bond number (true) or as Fmax (false)
         bool useBond_;
@@ -170,16 +177,9 @@ private:
         //- Read and check every coefficient
         void readCoeffs();
 
-        //- A scalar entry, fatal unless within [lower, upper]; strict bounds
-        //  exclude the end points
-        scalar readBounded
-        (
-            const word& key,
-            const scalar deflt,
-            const scalar lower,
-            const bool strictLower,
-            const scalar upper = GREAT
-        ) const;
+        //- The GuCoeffs sub-dictionary (required: a misspelled one is
+        //  reported as missing, not read as the parent dictionary)
+        const dictionary& coeffsDict() const;
 
         //- f_phi(eps_s)
         tmp<volScalarField> fPhi(const volScalarField& alpha) const;

@@ -45,7 +45,20 @@ Foam::kineticTheoryModels::cohesionModel::New
     const dimensionedScalar& alphaMax
 )
 {
-    const word modelType(dict.getOrDefault<word>("cohesionModel", "none"));
+    // Required: a missing (or misspelled) entry must not quietly run the
+    // case without cohesion
+    if (!dict.found("cohesionModel"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'cohesionModel' is missing in " << dict.name()
+            << ": the cohesive kinetic theory needs it; valid cohesionModel"
+            << " types are " << flatOutput(dictionaryConstructorTablePtr_
+               ->sortedToc())
+            << " ('none': the stock kinetic theory, nothing added)"
+            << exit(FatalIOError);
+    }
+
+    const word modelType(dict.get<word>("cohesionModel"));
 
     Info<< "Selecting cohesionModel " << modelType << endl;
 

@@ -26,7 +26,7 @@ Description
 
     Dictionary (inside kineticTheoryCoeffs):
     \verbatim
-        cohesionModel   Gu;        // none | Gu
+        cohesionModel   Gu;        // none | Gu (required)
         GuCoeffs { ... }           // see Foam::kineticTheoryModels::cohesionModels::Gu
     \endverbatim
 
@@ -119,7 +119,7 @@ public:
 
     // Selectors
 
-        //- Select by the 'cohesionModel' entry of dict (default none)
+        //- Select by the 'cohesionModel' entry of dict (required)
         static autoPtr<cohesionModel> New
         (
             const dictionary& dict,
