@@ -375,4 +375,236 @@ def test_divergence_guard_stops_on_a_nan(foam: Runner, tmp_path: Path) -> None:
     )
     assert "(time step 1)" in out
     assert "the last good time step 0 is the start time" in out
+    times = [d.name for d in case.iterdir() if re.fullmatch(r"[0-9.e+-]+", d.name)]
+    assert times == ["0"]
+
+
+# -- Strict input, honest restarts, a restartable last good time (issue 14) --
+
+
+def fatal_run(foam: Runner, case: Path, log: str) -> str:
+    """Run the solver, expecting a fatal input error (no crash)."""
+    proc = foam(["cohesiveTwoPhaseEulerFoam"], cwd=case, log=log, check=False)
+    out = proc.stdout + proc.stderr
+    assert proc.returncode != 0, out[-2000:]
+    assert "FOAM FATAL" in out, out[-2000:]
+    for crash in ("sigFpe::sigHandler", "printStack", "sigSegv"):
+        assert crash not in out, out[-3000:]
+    return out
+
+
+KT = "RAS/kineticTheoryCoeffs"
+KT_BAD_INPUTS = [
+    # (entry, value or None to remove, expected words of the message)
+    ("cohesionModel", None, ["Entry 'cohesionModel' is missing", "(Gu none)"]),
+    ("cohesionmodel", "Gu", ["'cohesionmodel'", "did you mean 'cohesionModel'?"]),
+    ("writeDiagnostic", "on", ["did you mean", "writeDiagnostics"]),
+    ("GuCoeffs/alphacoh1", "0.5", ["'alphacoh1'", "did you mean 'alphaCoh1'?"]),
+    ("alphaMax", "1.5", ["'alphaMax' = 1.5", "alphaMax > 0 and alphaMax < 1"]),
+    ("e", "1.2", ["'e' = 1.2", "e >= 0 and e <= 1"]),
+    ("alphaMinFriction", "0.7", ["alphaMinFriction < 0.62 (alphaMax)"]),
+    ("residualAlpha", "0", ["residualAlpha > 0"]),
+    ("maxNut", "-1", ["maxNut > 0"]),
+    ("JohnsonJacksonCoeffs/phi", "95", ["'phi' = 95", "phi < 90", "degrees"]),
+    ("JohnsonJacksonCoeffs/alphaDeltaMin", "0", ["alphaDeltaMin > 0"]),
+]
+
+
+@pytest.mark.parametrize(("entry", "value", "words"), KT_BAD_INPUTS)
+def test_kinetic_theory_input_checks(
+    foam: Runner, tmp_path: Path, entry: str, value: str | None, words: list[str]
+) -> None:
+    """Before: each of these ran (a missing or misspelled cohesionModel as
+    'none', a misspelled coefficient with its default, alphaMax 1.5 ...)."""
+    case = stock_case(foam, tmp_path / "case", 1, 1)
+    make_cohesive(foam, case, GU)
+    target = case / TURB
+    if value is None or entry == "cohesionmodel":
+        foam(["foamDictionary", "-entry", f"{KT}/cohesionModel", "-remove", target])
+    if value is not None:
+        foam(["foamDictionary", "-entry", f"{KT}/{entry}", "-set", value, target])
+    out = fatal_run(foam, case, "log.bad")
+    assert "turbulenceProperties.particles" in out
+    for word in words:
+        assert word in out, (word, out[-2000:])
     assert sorted(d.name for d in case.iterdir() if d.name[0].isdigit()) == ["0"]
+
+
+TIME_BAD_INPUTS = [
+    # (entry, value, adjustTimeStep, expected range)
+    ("deltaT", "-2e-4", "no", "deltaT > 0"),
+    ("deltaT", "0", "no", "deltaT > 0"),
+    ("deltaT", "0", "yes", "deltaT > 0"),
+    ("maxDeltaT", "0", "yes", "maxDeltaT > 0"),
+    ("maxDeltaT", "-1", "no", "maxDeltaT > 0"),
+    ("maxCo", "0", "yes", "maxCo > 0"),
+    ("maxCo", "-0.5", "no", "maxCo > 0"),
+    ("maxAlphaCo", "0", "yes", "maxAlphaCo > 0"),
+    ("maxTensionCo", "-1", "yes", "maxTensionCo > 0"),
+    ("writeInterval", "0", "no", "writeInterval > 0"),
+]
+
+
+@pytest.mark.parametrize(("entry", "value", "adjust", "valid"), TIME_BAD_INPUTS)
+def test_time_control_checks(
+    foam: Runner, tmp_path: Path, entry: str, value: str, adjust: str, valid: str
+) -> None:
+    """Before: a negative deltaT ran backwards, deltaT 0 ended in a
+    floating-point exception, maxDeltaT 0 or maxCo <= 0 ... were accepted.
+    Now each is an error naming the entry, the file and the valid range,
+    before the first time step."""
+    case = stock_case(foam, tmp_path / "case", 2, 2)
+    control = "system/controlDict"
+    set_entry(foam, case, control, "adjustTimeStep", adjust)
+    set_entry(foam, case, control, "writeControl", "adjustableRunTime")
+    set_entry(foam, case, control, "writeInterval", f"{2 * DT:g}")
+    if entry in ("maxAlphaCo", "maxTensionCo"):
+        add_entry(foam, case, control, entry, value)
+    else:
+        set_entry(foam, case, control, entry, value)
+    out = fatal_run(foam, case, "log.bad")
+    assert f"Entry '{entry}' = {float(value):g}" in out, out[-2000:]
+    assert "controlDict" in out and valid in out, out[-2000:]
+    assert "\nTime = " not in out  # before the first time step
+    assert sorted(d.name for d in case.iterdir() if d.name[0].isdigit()) == ["0"]
+
+
+def test_no_spurious_warnings(foam: Runner, tmp_path: Path) -> None:
+    """Before: every run of the tutorials printed 'Entry X is not a
+    dictionary' for each plain entry of 'functions' (averageStart and the
+    run options that system/cohesiveStatistics includes there)."""
+    case = reference_bed(foam, tmp_path / "bed", 2, 1e-5)
+    control = "system/controlDict"
+    shutil.copy(LIBED2D / "system/controlDict", case / control)
+    (case / "system/runOptions").write_text(
+        "resolution preview; endTime 2e-05; averageStart 1e-05;\n"
+    )
+    for name, value in (("adjustTimeStep", "no"), ("deltaT", "1e-5")):
+        set_entry(foam, case, control, name, value)
+    # the statistics are there, from the run option's averageStart
+    start = foam(
+        ["foamDictionary", "-entry", "functions/bedStatistics/timeStart"]
+        + ["-value", case / control]
+    ).stdout
+    assert float(start) == 1e-5
+    proc = foam(["cohesiveTwoPhaseEulerFoam"], cwd=case, log="log.run")
+    out = proc.stdout + proc.stderr
+    assert out.count("\nTime = ") == 2
+    assert "is not a dictionary" not in out, out[:5000]
+    # no warning at all, but the environment's (the test's working
+    # directory is not $PWD)
+    assert out.count("FOAM Warning") == out.count("PWD is not the cwd()"), out[:5000]
+
+
+def test_restart_without_carried_state_warns(foam: Runner, tmp_path: Path) -> None:
+    """Before: a restart without pPrimeByA (or nuCoh, gs0, he, ...) went on
+    silently, inexactly.  Now each missing file is named with what it
+    changes; a complete restart has no warning."""
+    case = stock_case(foam, tmp_path / "case", 2, 2)
+    make_cohesive(foam, case, GU)
+    foam(["cohesiveTwoPhaseEulerFoam"], cwd=case, log="log.first")
+    control = "system/controlDict"
+    set_entry(foam, case, control, "startFrom", "latestTime")
+    set_entry(foam, case, control, "endTime", f"{3 * DT:.6g}")
+    t = f"{2 * DT:g}"
+    complete = copy_case(case, tmp_path / "complete")
+    log = foam(["cohesiveTwoPhaseEulerFoam"], cwd=complete, log="log.second").stdout
+    assert "restart from time" not in log
+    for name in ("pPrimeByA", "nuCoh.particles", "gs0.particles", "e.air"):
+        (case / t / name).unlink()
+    proc = foam(["cohesiveTwoPhaseEulerFoam"], cwd=case, log="log.second")
+    out = proc.stdout + proc.stderr
+    for name, consequence in (
+        ("pPrimeByA", "implicit phase pressure"),
+        ("nuCoh.particles", "cohesive viscosity"),
+        ("gs0.particles", "radial distribution"),
+        ("e.air", "energy is recomputed"),
+    ):
+        line = next((x for x in out.splitlines() if f'{t}/{name}":' in x), None)
+        assert line is not None, (name, out[:6000])
+        assert f"restart from time {t} without" in line
+        assert consequence in line, line
+    warned = {x for x in out.splitlines() if "does not continue exactly" in x}
+    assert len(warned) == 4, warned
+
+
+def divergent_bed(foam: Runner, dst: Path, dt: float) -> Path:
+    """The reference bed at a fixed time step far too large for it."""
+    case = reference_bed(foam, dst, 1000, dt)
+    control = "system/controlDict"
+    set_entry(foam, case, control, "writeInterval", "1000")
+    return case
+
+
+def written_files(time_dir: Path) -> set[str]:
+    return {str(p.relative_to(time_dir)) for p in time_dir.rglob("*") if p.is_file()}
+
+
+def test_divergence_guard_writes_a_complete_time(foam: Runner, tmp_path: Path) -> None:
+    """Before: after 'adjustTimeStep no; deltaT 3e-3' the guard reported the
+    last good time step as written, but it held 9 of the 35 files of a time
+    and no uniform/time: the restart from it failed, and it hid the last
+    complete time from latestTime.  Now it holds what a normal write holds,
+    and the run restarts from it."""
+    dt = 3e-3
+    case = divergent_bed(foam, tmp_path / "bed", dt)
+    reference = copy_case(case, tmp_path / "reference")
+    proc = foam(["cohesiveTwoPhaseEulerFoam"], cwd=case, log="log.diverge", check=False)
+    out = proc.stdout + proc.stderr
+    assert proc.returncode != 0
+    assert "Divergence: " in out, out[-3000:]
+    last = out.split("writing the last good time step ")[1].split()[0]
+    assert "is written (complete" in out
+    steps = round(float(last) / dt)
+    assert steps >= 1
+
+    # a normal write of the same time: the same files
+    set_entry(foam, reference, "system/controlDict", "endTime", last)
+    set_entry(foam, reference, "system/controlDict", "writeInterval", str(steps))
+    foam(["cohesiveTwoPhaseEulerFoam"], cwd=reference, log="log.reference")
+    expected = written_files(reference / last)
+    assert "uniform/time" in expected
+    # all but Ur = U1 - U2, which the stock write.H derives for viewing and
+    # no restart reads (not yet written by the guard: see the report)
+    assert written_files(case / last) == expected - {"Ur"}
+    for name in ("alpha.particles", "U.particles", "p_rgh", "T.particles"):
+        assert rel_diff(field(case, last, name), field(reference, last, name)) == 0
+
+    # latestTime is that time, and the run continues from it (smaller step)
+    control = "system/controlDict"
+    set_entry(foam, case, control, "startFrom", "latestTime")
+    set_entry(foam, case, control, "deltaT", "1e-5")
+    set_entry(foam, case, control, "endTime", f"{float(last) + 1e-5:.12g}")
+    log = foam(["cohesiveTwoPhaseEulerFoam"], cwd=case, log="log.restart").stdout
+    assert log.count("\nTime = ") == 1
+    assert "restart from time" not in log
+    assert "Reading pPrimeByA" in log
+
+
+def test_divergence_guard_checks_the_thermodynamic_state(
+    foam: Runner, tmp_path: Path
+) -> None:
+    """Before: alpha_coh,1 1e12 in the tutorial (its adjustable time step)
+    ended in an abort with a stack trace ("Negative initial temperature
+    T0"): the second corrector's energy equation left T.particles at
+    -1.7e6 K and the third one's inversion aborted on it.  Now the guard
+    names the field after that corrector."""
+    case = copy_case(LIBED2D, tmp_path / "bed")
+    (case / "system/runOptions").write_text(
+        "resolution preview; alphaCoh1 1e12; endTime 1e-4;\n"
+    )
+    shutil.copytree(case / "0.orig", case / "0")
+    foam(["blockMesh"], cwd=case, log="log.blockMesh")
+    foam(["setFields"], cwd=case, log="log.setFields")
+    set_entry(foam, case, "system/controlDict", "functions", "{}")
+    proc = foam(["cohesiveTwoPhaseEulerFoam"], cwd=case, log="log.run", check=False)
+    out = proc.stdout + proc.stderr
+    assert proc.returncode != 0
+    assert "Negative initial temperature" not in out, out[-3000:]
+    assert "printStack" not in out, out[-3000:]
+    assert "divergenceGuard: field T.particles = " in out, out[-3000:]
+    assert "is not > 0 (a non-physical thermodynamic state)" in out
+    assert "Divergence: T.particles" in out
+    assert "the last good time step 0 is the start time" in out
+    times = [d.name for d in case.iterdir() if re.fullmatch(r"[0-9.e+-]+", d.name)]
+    assert times == ["0"]

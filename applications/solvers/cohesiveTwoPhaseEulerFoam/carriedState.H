@@ -5,6 +5,9 @@ Description
     carryField(f): make a field that the solver carries from one time step to
     the next part of the written state, and read it back when the start time
     has it.  Returns true when it was read (a restart).
+
+    warnIfNotCarried(f, consequence): on a restart, warn when the start time
+    lacks f's file (restartState.H), saying what that changes.
 \*---------------------------------------------------------------------------*/
 
 #ifndef carriedState_H
@@ -12,6 +15,7 @@ Description
 
 #include "fvMesh.H"
 #include "Time.H"
+#include "restartState.H"
 
 namespace Foam
 {
@@ -40,6 +44,26 @@ bool carryField(FieldType& f)
     Info<< "Reading " << f.name() << " for an exact restart" << endl;
     f = FieldType(io, mesh);
     return true;
+}
+
+
+template<class FieldType>
+void warnIfNotCarried(const FieldType& f, const string& consequence)
+{
+    const IOobject io
+    (
+        f.name(),
+        f.time().timeName(),
+        f.db(),
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+
+    if (!restartState::present<FieldType>(io))
+    {
+        restartState::warnMissing(io, consequence);
+    }
 }
 
 } // End namespace Foam

@@ -68,6 +68,7 @@ Description
 #include "fixedValueFvsPatchFields.H"
 #include "divergenceGuard.H"
 #include "carriedState.H"
+#include "cohesiveInputChecks.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -85,6 +86,7 @@ int main(int argc, char *argv[])
 
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
+    #include "checkControlDict.H"
     #include "createTime.H"
     #include "createMesh.H"
     #include "createControl.H"

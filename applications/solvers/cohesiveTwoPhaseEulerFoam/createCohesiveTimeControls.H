@@ -4,6 +4,7 @@
 
 scalar maxAlphaCo(GREAT);
 scalar maxTensionCo(0.5);
+#include "readCohesiveTimeControls.H"
 
 // 1/|d| of each cell for the tension Courant number: half the sum of its face
 // areas over its volume (the mesh is static in twoPhaseEulerFoam)

@@ -56,6 +56,49 @@ if (implicitPhasePressure)
         phi.writeOpt() = IOobject::AUTO_WRITE;
     }
 
+    // A restart without part of the carried state continues, but not
+    // exactly: say which file is missing and what it changes
+    if (restarted || restartState::writtenByRun(runTime))
+    {
+        if (implicitPhasePressure)
+        {
+            warnIfNotCarried
+            (
+                pPrimeByA,
+                "the implicit phase pressure of the first alpha equation"
+                " starts from zero"
+            );
+        }
+        for (phaseModel* phasePtr : {&phase1, &phase2})
+        {
+            warnIfNotCarried
+            (
+                phasePtr->thermo().he(),
+                "the energy is recomputed from the temperature (at the"
+                " tolerance of its inversion)"
+            );
+            warnIfNotCarried
+            (
+                phasePtr->thermo().rho(),
+                "the density is recomputed from the equation of state"
+                " (the solver updates it incrementally)"
+            );
+            warnIfNotCarried
+            (
+                phasePtr->phi(),
+                "the phase flux is rebuilt from the cell velocities"
+            );
+        }
+        warnIfNotCarried
+        (
+            dpdt, "the first energy equations start with dp/dt = 0"
+        );
+        warnIfNotCarried
+        (
+            phi, "the mixture flux is rebuilt from the phase fluxes"
+        );
+    }
+
     // A field's old-time level is made when it is first asked for, as a copy
     // of the field at that moment.  In a continuing run every level already
     // holds the previous time step; on a restart, make them now, from the

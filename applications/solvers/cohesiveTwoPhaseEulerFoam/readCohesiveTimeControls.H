@@ -8,11 +8,4 @@ maxAlphaCo = runTime.controlDict().lookupOrDefault<scalar>("maxAlphaCo", GREAT);
 maxTensionCo =
     runTime.controlDict().lookupOrDefault<scalar>("maxTensionCo", 0.5);
 
-if (maxAlphaCo <= 0 || maxTensionCo <= 0 || maxCo <= 0)
-{
-    FatalIOErrorInFunction(runTime.controlDict())
-        << "maxCo = " << maxCo << ", maxAlphaCo = " << maxAlphaCo
-        << " and maxTensionCo = " << maxTensionCo << " in "
-        << runTime.controlDict().name() << " must all be > 0"
-        << exit(FatalIOError);
-}
+#include "checkCohesiveTimeControls.H"

@@ -5,6 +5,7 @@
 #include "divergenceGuard.H"
 #include "twoPhaseSystem.H"
 #include "Time.H"
+#include "strictEntries.H"
 
 #include <cmath>
 
@@ -12,22 +13,33 @@
 
 void Foam::divergenceGuard::read()
 {
-    const dictionary dict
-    (
-        mesh_.time().controlDict().subOrEmptyDict("divergenceGuard")
-    );
+    using namespace strictEntries;
+
+    const dictionary& control = mesh_.time().controlDict();
+    const dictionary dict(control.subOrEmptyDict("divergenceGuard"));
+    if (control.isDict("divergenceGuard"))
+    {
+        checkKnownEntries
+        (
+            control.subDict("divergenceGuard"),
+            {"active", "alphaTolerance", "maxNonConverged", "writeLastGood"},
+            "the divergence guard of cohesiveTwoPhaseEulerFoam"
+        );
+    }
 
     active_ = dict.getOrDefault<bool>("active", true);
-    alphaTolerance_ = dict.getOrDefault<scalar>("alphaTolerance", 1e-2);
+    writeLastGood_ = dict.getOrDefault<bool>("writeLastGood", true);
+    alphaTolerance_ =
+        readBounded(dict, "alphaTolerance", 1e-2, bounds::above(0));
     maxNonConverged_ = dict.getOrDefault<label>("maxNonConverged", 20);
+    checkRange
+    (
+        dict, "maxNonConverged", maxNonConverged_, bounds::atLeast(1)
+    );
 
-    if (alphaTolerance_ <= 0 || maxNonConverged_ <= 0)
+    if (!writeLastGood_)
     {
-        FatalIOErrorInFunction(mesh_.time().controlDict())
-            << "divergenceGuard: alphaTolerance (= " << alphaTolerance_
-            << ") must be > 0 and maxNonConverged (= " << maxNonConverged_
-            << ") > 0 in " << mesh_.time().controlDict().name()
-            << exit(FatalIOError);
+        lastGood_.clear();
     }
 }
 
@@ -50,18 +62,16 @@ Foam::label Foam::divergenceGuard::firstNonFinite(const Field<Type>& f)
 
 
 template<class FieldType>
-void Foam::divergenceGuard::snapshotOldTime
-(
-    const wordList& names,
-    PtrList<regIOobject>& snapshots
-) const
+void Foam::divergenceGuard::copyWritten(PtrList<regIOobject>& copies) const
 {
-    for (const word& name : names)
+    for (const word& name : mesh_.sortedNames<FieldType>())
     {
-        const FieldType* fPtr = mesh_.findObject<FieldType>(name);
-        if (fPtr && fPtr->nOldTimes())
+        const FieldType& f = mesh_.lookupObject<FieldType>(name);
+        if (f.writeOpt() == IOobject::AUTO_WRITE)
         {
-            snapshots.append
+            // From a tmp: the values and boundary conditions, without the
+            // old-time levels (the copy constructor would copy those too)
+            copies.append
             (
                 new FieldType
                 (
@@ -74,7 +84,7 @@ void Foam::divergenceGuard::snapshotOldTime
                         IOobject::NO_WRITE,
                         false
                     ),
-                    fPtr->oldTime()
+                    tmp<FieldType>(f)
                 )
             );
         }
@@ -82,51 +92,112 @@ void Foam::divergenceGuard::snapshotOldTime
 }
 
 
-bool Foam::divergenceGuard::writeLastGood()
+void Foam::divergenceGuard::keep()
+{
+    const Time& runTime = mesh_.time();
+
+    lastGoodValue_ = runTime.value();
+    lastGoodIndex_ = runTime.timeIndex();
+    lastGoodName_ = runTime.timeName();
+    lastGoodDeltaT_ = runTime.deltaTValue();
+    lastGoodDeltaT0_ = runTime.deltaT0Value();
+    lastGoodOnDisk_ = runTime.writeTime();
+
+    lastGood_.clear();
+    if (writeLastGood_ && !lastGoodOnDisk_)
+    {
+        // Every field a write would write now, with its boundary conditions
+        copyWritten<volScalarField>(lastGood_);
+        copyWritten<volVectorField>(lastGood_);
+        copyWritten<volSymmTensorField>(lastGood_);
+        copyWritten<volTensorField>(lastGood_);
+        copyWritten<surfaceScalarField>(lastGood_);
+        copyWritten<surfaceVectorField>(lastGood_);
+    }
+}
+
+
+Foam::string Foam::divergenceGuard::writeLastGood()
 {
     Time& runTime = const_cast<Time&>(mesh_.time());
-    const label indexPrev = runTime.timeIndex() - 1;
 
-    if (indexPrev <= runTime.startTimeIndex())
+    if (lastGoodIndex_ <= runTime.startTimeIndex())
     {
-        // The last good state is the start time, which is on disk already:
-        // leave the user's files alone
-        runTime.setTime(runTime.startTime(), runTime.startTimeIndex());
-        return false;
+        // Leave the user's files alone
+        return
+            "the last good time step "
+          + runTime.timeName(runTime.startTime().value())
+          + " is the start time (on disk)";
     }
 
-    wordList scalars{"p", "p_rgh"};
-    wordList vectors;
-    wordList faceScalars;
-    for (const phaseModel* phasePtr : {&fluid_.phase1(), &fluid_.phase2()})
+    if (lastGoodOnDisk_)
     {
-        const word& phaseName = phasePtr->name();
-        scalars.append(IOobject::groupName("alpha", phaseName));
-        scalars.append(IOobject::groupName("Theta", phaseName));
-        scalars.append(IOobject::groupName("T", phaseName));
-        vectors.append(IOobject::groupName("U", phaseName));
-        faceScalars.append(IOobject::groupName("phi", phaseName));
+        return
+            "the last good time step " + lastGoodName_
+          + " was written by the run (complete, on disk)";
     }
 
-    // Copy the old-time levels before the time changes: setting the time
-    // back would make the fields shift their levels
-    PtrList<regIOobject> snapshots;
-    snapshotOldTime<volScalarField>(scalars, snapshots);
-    snapshotOldTime<volVectorField>(vectors, snapshots);
-    snapshotOldTime<surfaceScalarField>(faceScalars, snapshots);
+    if (!writeLastGood_)
+    {
+        return
+            "the last good time step " + lastGoodName_ + " is not written"
+            " (writeLastGood off): restart from the last time on disk";
+    }
 
-    runTime.setTime(runTime.value() - runTime.deltaTValue(), indexPrev);
+    runTime.setTime(lastGoodValue_, lastGoodIndex_);
 
     Info<< "divergenceGuard: writing the last good time step "
         << runTime.timeName() << endl;
 
-    for (regIOobject& f : snapshots)
+    // What a write at that time would have written: the fields, ...
+    for (const regIOobject& f : lastGood_)
     {
-        f.instance() = runTime.timeName();
         f.write();
     }
 
-    return true;
+    // ... uniform/time (as Time::writeTimeDict, with that step's deltaT) ...
+    IOdictionary timeDict
+    (
+        IOobject
+        (
+            "time",
+            runTime.timeName(),
+            "uniform",
+            runTime,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+    timeDict.add("value", runTime.timeName(lastGoodValue_, 17));
+    timeDict.add("name", string(runTime.timeName()));
+    timeDict.add("index", lastGoodIndex_);
+    timeDict.add("deltaT", lastGoodDeltaT_);
+    timeDict.add("deltaT0", lastGoodDeltaT0_);
+    timeDict.regIOobject::writeObject
+    (
+        IOstream::ASCII,
+        IOstream::currentVersion,
+        IOstream::UNCOMPRESSED,
+        true
+    );
+
+    // ... and the function objects' state, which is that of the end of the
+    // last good step (they execute between time steps)
+    IOdictionary& state =
+        const_cast<IOdictionary&>(runTime.functionObjects().stateDict());
+    state.regIOobject::writeObject
+    (
+        IOstream::ASCII,
+        IOstream::currentVersion,
+        runTime.writeCompression(),
+        true
+    );
+
+    return
+        "the last good time step " + lastGoodName_ + " is written (complete:"
+        " fields, uniform/time and the function objects' state; restart"
+        " from it with startFrom latestTime)";
 }
 
 
@@ -147,12 +218,11 @@ void Foam::divergenceGuard::fail
             << mesh_.time().timeIndex() << ')' << endl;
     }
 
-    const bool written = writeLastGood();
+    const string lastGood(writeLastGood());
 
     FatalErrorInFunction
         << "Divergence: " << field << ' ' << what.c_str() << " at time " << t
-        << "; the last good time step " << mesh_.time().timeName()
-        << (written ? " is written" : " is the start time (on disk)")
+        << "; " << lastGood.c_str()
         << ".  Reduce the time step (maxCo, maxTensionCo, maxDeltaT) or"
         << " check the case."
         << exit(FatalError);
@@ -172,7 +242,15 @@ Foam::divergenceGuard::divergenceGuard
     active_(true),
     alphaTolerance_(1e-2),
     maxNonConverged_(20),
-    nNonConverged_(0)
+    writeLastGood_(true),
+    nNonConverged_(0),
+    lastGood_(),
+    lastGoodValue_(mesh.time().value()),
+    lastGoodIndex_(mesh.time().timeIndex()),
+    lastGoodName_(mesh.time().timeName()),
+    lastGoodDeltaT_(mesh.time().deltaTValue()),
+    lastGoodDeltaT0_(mesh.time().deltaT0Value()),
+    lastGoodOnDisk_(true)
 {
     read();
 }
@@ -236,6 +314,43 @@ void Foam::divergenceGuard::checkPhaseFractions()
 }
 
 
+void Foam::divergenceGuard::checkScalar(const word& name, const bool positive)
+{
+    const auto* fPtr = mesh_.findObject<volScalarField>(name);
+    if (!fPtr)
+    {
+        return;
+    }
+    const scalarField& f = fPtr->primitiveField();
+
+    const label celli = firstNonFinite(f);
+    if (returnReduce(celli >= 0, orOp<bool>()))
+    {
+        fail(name, celli, "is not finite (NaN or Inf)");
+    }
+
+    if (positive)
+    {
+        label bad = -1;
+        forAll(f, i)
+        {
+            if (f[i] <= 0)
+            {
+                bad = i;
+                break;
+            }
+        }
+        if (returnReduce(bad >= 0, orOp<bool>()))
+        {
+            OStringStream what;
+            what<< "= " << (bad >= 0 ? f[bad] : scalar(0))
+                << " is not > 0 (a non-physical thermodynamic state)";
+            fail(name, bad, what.str());
+        }
+    }
+}
+
+
 void Foam::divergenceGuard::checkFinite()
 {
     if (!active_)
@@ -257,15 +372,21 @@ void Foam::divergenceGuard::checkFinite()
         vectors.append(IOobject::groupName("U", phasePtr->name()));
     }
 
+    for (const phaseModel* phasePtr : {&fluid_.phase1(), &fluid_.phase2()})
+    {
+        scalars.append(phasePtr->thermo().he().name());
+    }
     for (const word& name : scalars)
     {
-        const auto* fPtr = mesh_.findObject<volScalarField>(name);
-        if (!fPtr) continue;
-        const label celli = firstNonFinite(fPtr->primitiveField());
-        if (returnReduce(celli >= 0, orOp<bool>()))
-        {
-            fail(name, celli, "is not finite (NaN or Inf)");
-        }
+        checkScalar(name, false);
+    }
+
+    // The thermodynamic state: the next he -> T inversion starts from T
+    // and aborts on a negative one
+    for (const phaseModel* phasePtr : {&fluid_.phase1(), &fluid_.phase2()})
+    {
+        checkScalar(phasePtr->thermo().T().name(), true);
+        checkScalar(phasePtr->thermo().rho()().name(), true);
     }
     for (const word& name : vectors)
     {
@@ -313,6 +434,8 @@ void Foam::divergenceGuard::check()
           + " consecutive time steps"
         );
     }
+
+    keep();
 }
 
 

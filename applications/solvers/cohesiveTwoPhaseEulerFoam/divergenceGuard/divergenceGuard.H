@@ -11,14 +11,28 @@ Description
     time step; together they look for
       - a phase fraction outside [-alphaTolerance, alphaMax + alphaTolerance]
         (alphaMax of each phase; 1 for the gas),
-      - a NaN or Inf in the phase fractions, velocities, p, p_rgh and the
-        granular temperatures,
+      - a NaN or Inf in the phase fractions, velocities, p, p_rgh, the
+        granular temperatures and each phase's energy (he),
+      - a temperature (T) or thermodynamic density (thermo:rho) that is not
+        finite or not > 0: the next inversion he -> T would abort on it
+        ("Negative initial temperature") instead of reporting,
       - the pressure solver (p_rgh) not converging on maxNonConverged
         consecutive time steps,
-    and, when it finds one, writes the last good time step (the previous
-    one: the fields' stored old-time values, under the previous time name),
-    reports the field, cell, position and time, and exits non-zero.
-    Nothing written before is touched.
+    and, when it finds one, reports the field, cell, position and time,
+    writes the last good time step and exits non-zero.
+
+    The last good time step is the previous one.  After every sound step the
+    guard keeps a copy of every field a write would write (each AUTO_WRITE
+    field of the mesh, with its boundary conditions) and the time's state;
+    on a failure it writes these under the previous time's name with
+    uniform/time and the function objects' state (uniform/functionObjects),
+    so that the time is complete and restartable like a normal write
+    (startFrom latestTime continues from it).  When the previous step was
+    itself a write time, or the start time, it is on disk already and
+    nothing is written.  Nothing written before is touched, and the broken
+    step is never written.  The copy costs one set of the written fields in
+    memory and one copy of them per step; writeLastGood off avoids both
+    (the failure then names the last time on disk).
 
     alphaTolerance defaults to 1e-2: MULES bounds alpha by alphaMax, but the
     implicit phase-pressure correction after it may overshoot a little in a
@@ -28,13 +42,14 @@ Description
     a few steps, so 1e-2 loses nothing and does not stop sound runs for a
     tenth of a percent of overpacking (1e-3 did).
 
-    controlDict (all optional):
+    controlDict (all optional; any other entry is an error):
     \verbatim
         divergenceGuard
         {
             active          yes;
             alphaTolerance  1e-2;   // > 0
-            maxNonConverged 20;     // consecutive time steps, > 0
+            maxNonConverged 20;     // consecutive time steps, >= 1
+            writeLastGood   yes;    // write the previous step on failure
         }
     \endverbatim
 
@@ -73,8 +88,25 @@ class divergenceGuard
         scalar alphaTolerance_;
         label maxNonConverged_;
 
+        bool writeLastGood_;
+
         //- Consecutive time steps with a non-converged linear solve
         label nNonConverged_;
+
+        // The last sound time step (after check())
+
+            //- Copies of the fields a write would write
+            PtrList<regIOobject> lastGood_;
+
+            //- Its time value, index, name and time steps
+            scalar lastGoodValue_;
+            label lastGoodIndex_;
+            word lastGoodName_;
+            scalar lastGoodDeltaT_;
+            scalar lastGoodDeltaT0_;
+
+            //- Was it written by the run (a write time)?
+            bool lastGoodOnDisk_;
 
 
     // Private Member Functions
@@ -86,6 +118,10 @@ class divergenceGuard
         template<class Type>
         static label firstNonFinite(const Field<Type>& f);
 
+        //- Fail if the named scalar field is not finite, or (positive) not
+        //  > 0, anywhere
+        void checkScalar(const word& name, const bool positive);
+
         //- Report the failure, write the last good time step and exit
         void fail
         (
@@ -94,17 +130,15 @@ class divergenceGuard
             const std::string& what
         );
 
-        //- Write the old-time values of the primary fields under the
-        //  previous time name; false when that is the start time
-        bool writeLastGood();
+        //- Write the last good time step; the sentence for the message
+        string writeLastGood();
 
-        //- Copies of the old-time levels of the named fields
+        //- Keep the state of the current (sound) time step as the last good
+        void keep();
+
+        //- Copies of every AUTO_WRITE field of a type
         template<class FieldType>
-        void snapshotOldTime
-        (
-            const wordList& names,
-            PtrList<regIOobject>& snapshots
-        ) const;
+        void copyWritten(PtrList<regIOobject>& copies) const;
 
 
 public:
@@ -116,15 +150,17 @@ public:
 
     // Member Functions
 
-        //- Stop if p, p_rgh, an alpha, a Theta or a U is not finite (after
-        //  each pressure corrector and each time step)
+        //- Stop if p, p_rgh, an alpha, a Theta, a U or a he is not finite,
+        //  or a T or thermo:rho not finite and > 0 (after each pressure
+        //  corrector and each time step)
         void checkFinite();
 
         //- Check the phase fractions (after each alpha solve, before the
         //  drag and momentum of a broken alpha raise a floating-point trap)
         void checkPhaseFractions();
 
-        //- Check the state after a time step; stops the run if it is broken
+        //- Check the state after a time step; stops the run if it is broken,
+        //  else keeps it as the last good one
         void check();
 };
 

@@ -1,0 +1,2 @@
+// Before createTime.H: see cohesiveInputChecks.H
+checkControlDictBeforeTime(args);
