@@ -185,6 +185,56 @@ def test_variance_of_alternating_velocity(site_foam: Runner, synthetic: Path) ->
     )
 
 
+@pytest.mark.parametrize(
+    ("func", "typo", "meant"),
+    [
+        ("fluidizationRegime", "alphamin", "alphaMin"),
+        ("bedStatistics", "nAlphabins", "nAlphaBins"),
+        ("shearYieldRatio", "rtauMax", "RtauMax"),
+        ("granularTemperatureAverage", "theta", "Theta"),
+        ("solidsVelocityVariance", "restartOnrestart", "restartOnRestart"),
+    ],
+)
+def test_misspelled_entry_is_an_error(
+    site_foam: Runner, synthetic: Path, func: str, typo: str, meant: str
+) -> None:
+    """Issue 14: a misspelled entry is a fatal error that names it and the
+    entry meant (it used to be ignored, the default silently used)."""
+    proc = site_foam(
+        ["postProcess", "-func", f"{func}({typo}=1)", "-noZero"],
+        cwd=synthetic,
+        log=f"log.{func}.typo",
+        check=False,
+    )
+    text = proc.stdout + proc.stderr
+    assert proc.returncode != 0, text[-2000:]
+    assert f"Unknown entry '{typo}' (did you mean '{meant}'?)" in text, text[-2000:]
+
+
+def test_notes_entry_is_ignored(site_foam: Runner, synthetic: Path) -> None:
+    """The documented opt-out: an entry 'notes' is accepted and ignored."""
+    func = "granularTemperatureAverage(notes=tried)"
+    post(site_foam, synthetic, func)
+    # postProcess names the object after the call, arguments included
+    assert out(synthetic, func, "Theta.dat").is_file()
+
+
+def test_window_after_the_end_is_warned(
+    site_foam: Runner, meshed_bed: Path, tmp_path: Path
+) -> None:
+    """Issue 14: timeStart after the run's endTime used to write nothing
+    without a word; now a warning names the object and both times."""
+    case = clone(meshed_bed, tmp_path / "late")
+    functions = (
+        "    granularTemperatureAverage { #includeEtc "
+        '"caseDicts/postProcessing/granularTemperatureAverage" timeStart 1; }'
+    )
+    set_control(case, functions, endTime="0.0004")
+    proc = site_foam(["twoPhaseEulerFoam"], cwd=case, log="log.run")
+    text = proc.stdout + proc.stderr
+    assert "timeStart = 1 is after the run's endTime = 0.0004" in text, text[-3000:]
+
+
 def test_granular_temperature_mean(site_foam: Runner, synthetic: Path) -> None:
     post(site_foam, synthetic, "granularTemperatureAverage")
     header, rows = read_dat(out(synthetic, "granularTemperatureAverage", "Theta.dat"))
@@ -468,9 +518,15 @@ def test_restart_continuity(
     # viscosity restarts from zero, so the stock model does not restart
     # exactly)
     turbulence = full / "constant/turbulenceProperties.particles"
-    text = turbulence.read_text().replace(
-        "RASModel kineticTheory;", "RASModel cohesiveKineticTheory;"
+    text = (
+        turbulence.read_text()
+        .replace("RASModel kineticTheory;", "RASModel cohesiveKineticTheory;")
+        .replace(
+            "kineticTheoryCoeffs\n    {",
+            "kineticTheoryCoeffs\n    {\n        cohesionModel none;",
+        )
     )
+    assert "cohesionModel none;" in text
     assert "cohesiveKineticTheory" in text
     turbulence.write_text(text)
     set_control(
@@ -564,9 +620,15 @@ def _own_write_interval_functions(steps: int) -> str:
 
 def _cohesive_kinetic_theory(case: Path) -> None:
     turbulence = case / "constant/turbulenceProperties.particles"
-    text = turbulence.read_text().replace(
-        "RASModel kineticTheory;", "RASModel cohesiveKineticTheory;"
+    text = (
+        turbulence.read_text()
+        .replace("RASModel kineticTheory;", "RASModel cohesiveKineticTheory;")
+        .replace(
+            "kineticTheoryCoeffs\n    {",
+            "kineticTheoryCoeffs\n    {\n        cohesionModel none;",
+        )
     )
+    assert "cohesionModel none;" in text
     assert "cohesiveKineticTheory" in text
     turbulence.write_text(text)
 

@@ -27,6 +27,9 @@ R_AIR = 8314.47 / 28.9
 def runs(foam: Runner, tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
     top = tmp_path_factory.mktemp("solveEnergy")
     default = reference_bed(foam, top / "default", STEPS, DT)
+    # the tutorial sets solveEnergy no: the default is the entry left out
+    solution = default / "system/fvSolution"
+    foam(["foamDictionary", "-entry", "PIMPLE/solveEnergy", "-remove", solution])
     cases = {"default": default}
     for value in ("yes", "no"):
         case = copy_case(default, top / value)

@@ -216,6 +216,16 @@ bool Foam::functionObjects::bedStatistics::read(const dictionary& dict)
         alphaCounts_ = 0;
     }
 
+    checkKnownEntries
+    (
+        dict,
+        wordList
+        ({
+            "U", "pTensile", "pCompressive", "alphaMin", "emulsionAlpha",
+            "nHeightBins", "nAlphaBins"
+        })
+    );
+
     return true;
 }
 

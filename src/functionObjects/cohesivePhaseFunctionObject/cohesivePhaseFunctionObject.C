@@ -5,6 +5,7 @@
 #include "cohesivePhaseFunctionObject.H"
 #include "uniformDimensionedFields.H"
 #include "OSspecific.H"
+#include "strictEntries.H"
 
 // * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
 
@@ -289,6 +290,31 @@ void Foam::functionObjects::cohesivePhaseFunctionObject::writeHistogram
 }
 
 
+void Foam::functionObjects::cohesivePhaseFunctionObject::checkKnownEntries
+(
+    const dictionary& dict,
+    const wordList& own
+) const
+{
+    // OpenFOAM's: functionObject, regionFunctionObject and timeControl
+    // (v1912), then the entries of this base class
+    static const wordList common
+    ({
+        "type", "libs", "functionObjectLibs", "enabled", "log", "region",
+        "subRegion", "timeStart", "timeEnd", "deltaTCoeff", "triggerStart",
+        "triggerEnd", "executeControl", "executeInterval", "writeControl",
+        "writeInterval", "outputControl", "outputInterval",
+        "phase", "alpha", "restartOnRestart", "writePrecision",
+        "upDirection"
+    });
+
+    wordList valid(common);
+    valid.append(own);
+
+    strictEntries::checkKnownEntries(dict, valid, type() + " '" + name() + "'");
+}
+
+
 void Foam::functionObjects::cohesivePhaseFunctionObject::readRtauEntries
 (
     const dictionary& dict
@@ -406,6 +432,17 @@ bool Foam::functionObjects::cohesivePhaseFunctionObject::read
             << this->name() << "' is after timeEnd = " << timeEnd_
             << ": valid range is timeStart <= timeEnd"
             << exit(FatalIOError);
+    }
+
+    // A window after the run's end samples nothing: say so now, not with
+    // empty outputs at the end
+    if (!postProcess && timeStart_ > time().endTime().value())
+    {
+        WarningInFunction
+            << type() << " '" << this->name() << "': timeStart = "
+            << timeStart_ << " is after the run's endTime = "
+            << time().endTime().value() << " (" << dict.name()
+            << "): it will take no sample" << endl;
     }
 
     restartOnRestart_ = dict.lookupOrDefault<bool>("restartOnRestart", false);

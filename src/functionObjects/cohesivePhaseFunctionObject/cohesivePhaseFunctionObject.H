@@ -49,7 +49,13 @@ Description
         timeEnd         | last sampled time             | no  | GREAT
         restartOnRestart| discard the stored state      | no  | false
         writePrecision  | digits of the .dat files      | no  | 12
+        notes           | anything, ignored (user notes)| no  |
     \endtable
+
+    Any other entry that the object, OpenFOAM's function-object controls
+    (type, libs, enabled, log, region, timeStart, timeEnd, executeControl,
+    writeControl, ...) do not read is a fatal error naming it and the valid
+    entries (src/cohesiveKineticTheoryModels/include/strictEntries.H).
 
     Reference:
     \verbatim
@@ -163,6 +169,15 @@ protected:
         (
             const word& name,
             const word& entry
+        ) const;
+
+        //- FatalIOError for an entry of \p dict that neither this object
+        //  (\p own), the common entries, OpenFOAM's function-object
+        //  controls nor 'notes' are: a typo is not silently ignored
+        void checkKnownEntries
+        (
+            const dictionary& dict,
+            const wordList& own
         ) const;
 
         //- Read the entries Rtau, tauShear, tauYield

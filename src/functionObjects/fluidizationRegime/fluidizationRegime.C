@@ -170,6 +170,18 @@ bool Foam::functionObjects::fluidizationRegime::read(const dictionary& dict)
     tensileFractionStationary_ =
         readScalarInRange(dict, "tensileFractionStationary", 0.5, 0, 1);
 
+    checkKnownEntries
+    (
+        dict,
+        wordList
+        ({
+            "U", "pTensile", "pCompressive", "alphaMin", "emulsionAlpha",
+            "FBubbling", "FBubbleless", "alphaSpreadMax",
+            "alphaDifferenceMax", "speedMax", "tensileFractionStationary",
+            "Rtau", "tauShear", "tauYield"
+        })
+    );
+
     return true;
 }
 

@@ -54,7 +54,8 @@ Foam::functionObjects::granularTemperatureAverage::granularTemperatureAverage
     {
         missingState
         (
-            "entry sumAlphaV of uniform/functionObjects/functionObjectProperties"
+            "entry sumAlphaV of"
+            " uniform/functionObjects/functionObjectProperties"
         );
     }
 }
@@ -70,6 +71,15 @@ bool Foam::functionObjects::granularTemperatureAverage::read
     cohesivePhaseFunctionObject::read(dict);
 
     ThetaName_ = fieldName(dict, "Theta");
+
+    checkKnownEntries
+    (
+        dict,
+        wordList
+        ({
+            "Theta"
+        })
+    );
 
     return true;
 }

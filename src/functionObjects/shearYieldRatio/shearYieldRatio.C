@@ -134,6 +134,16 @@ bool Foam::functionObjects::shearYieldRatio::read(const dictionary& dict)
         nSamples_ = 0;
     }
 
+    checkKnownEntries
+    (
+        dict,
+        wordList
+        ({
+            "alphaMin", "RtauMin", "RtauMax", "nBins", "Rtau", "tauShear",
+            "tauYield"
+        })
+    );
+
     return true;
 }
 

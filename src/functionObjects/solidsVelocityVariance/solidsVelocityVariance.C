@@ -71,6 +71,15 @@ bool Foam::functionObjects::solidsVelocityVariance::read
 
     UName_ = fieldName(dict, "U");
 
+    checkKnownEntries
+    (
+        dict,
+        wordList
+        ({
+            "U"
+        })
+    );
+
     return true;
 }
 
