@@ -58,6 +58,14 @@ COHESIVE_LIBS = (
 )
 
 FIXED_DELTA_T = 1e-4
+# The tutorial's statistics (system/cohesiveStatistics)
+STATISTICS = (
+    "shearYieldRatio",
+    "solidsVelocityVariance",
+    "granularTemperatureAverage",
+    "bedStatistics",
+    "fluidizationRegime",
+)
 WARMUP_STEPS = 5
 
 # Targets of issue 8 (printed, never asserted)
@@ -337,7 +345,15 @@ def _write_fixed_step_control(
     write_interval: int = 100_000_000,
 ) -> None:
     """system/controlDict of the fixed-step runs, from the latest time."""
-    functions = '    #include "cohesiveStatistics"\n' if statistics_on else ""
+    # The runs start from a prepared later time: the statistics average
+    # from there on purpose (without restartOnRestart a restart after their
+    # timeStart without a stored state is an error)
+    functions = (
+        '    #include "cohesiveStatistics"\n'
+        + "".join(f"    {name} {{ restartOnRestart true; }}\n" for name in STATISTICS)
+        if statistics_on
+        else ""
+    )
     text = f"""FoamFile
 {{
     version     2.0;

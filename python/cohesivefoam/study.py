@@ -654,6 +654,23 @@ def set_aside_incomplete_times(case: Path) -> list[str]:
     return moved
 
 
+def _dereference(value: object, top: dict[str, object]) -> object:
+    """A ``$name``, ``$../sub/name`` or ``$sub/name`` macro of a function
+    object's entry, looked up from the top of its file (the tutorials keep
+    ``averageStart`` in ``cohesiveStatisticsOptions``); anything else as is."""
+    if not (isinstance(value, str) and value.startswith("$")):
+        return value
+    path = value[1:]
+    while path.startswith("../"):
+        path = path[3:]
+    found: object = top
+    for key in path.split("/"):
+        if not hasattr(found, "get"):
+            return None
+        found = found.get(key)  # type: ignore[union-attr]
+    return found
+
+
 def averaging_start(case: Path) -> float | None:
     """When the verdict's statistics start sampling: the ``timeStart`` of the
     case's cohesive statistics function objects (``averageStart`` of
@@ -666,8 +683,8 @@ def averaging_start(case: Path) -> float | None:
         if not path.is_file():
             continue
         try:
-            f = FoamFile(path)
-            top = {k: f.get(k) for k in f}
+            # plain dicts all the way down (blocks are sub-dictionaries)
+            top = FoamFile(path).as_dict()
         except Exception:  # noqa: BLE001 - a dictionary foamlib cannot parse
             continue
         default = top.get("averageStart")
@@ -681,9 +698,7 @@ def averaging_start(case: Path) -> float | None:
             kind = block.get("type", name)
             if kind not in verdict_objects and name not in verdict_objects:
                 continue
-            value = block.get("timeStart")
-            if isinstance(value, str) and value.startswith("$"):
-                value = top.get(value[1:])
+            value = _dereference(block.get("timeStart"), top)
             if isinstance(value, int | float):
                 starts.append(float(value))
         if isinstance(default, int | float) and not starts:
