@@ -1,0 +1,288 @@
+"""etc/setup --platform openfoam-12: the optional OpenFOAM-12 platform.
+
+The stage logic, the source check and the clean-environment guard are tested
+without the built platform (fake caches and fake installations); what needs
+the built platform is skipped with one line saying how to build it.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import subprocess
+import tarfile
+from pathlib import Path
+
+import pytest
+
+from conftest import FOAM_ENV, TOP
+
+SCRIPT = TOP / "etc/setup-openfoam-12"
+STAGES = [
+    "packages",
+    "unpack",
+    "tools",
+    "OpenFOAM",
+    "finiteVolume",
+    "thermophysics",
+    "transport",
+    "fvSupport",
+    "multiphaseEuler",
+    "meshUtilities",
+    "parallel",
+    "verify",
+]
+BUILD_STAGES = STAGES[1:-1]
+
+
+def recorded_sha256() -> str:
+    match = re.search(r"^sourceSha256=([0-9a-f]{64})$", SCRIPT.read_text(), re.M)
+    assert match, "etc/setup-openfoam-12 records no sourceSha256"
+    return match.group(1)
+
+
+def setup(
+    *args: str, env: dict[str, str] | None = None, base: dict[str, str] | None = None
+) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [str(TOP / "etc/setup"), "--platform", "openfoam-12", *args],
+        env={**(os.environ if base is None else base), **(env or {})},
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+
+
+def stage_states(stdout: str) -> dict[str, str]:
+    states = {}
+    for line in stdout.splitlines():
+        m = re.match(
+            r"cohesiveFoam setup \[openfoam-12\]: stage +(\d+)/(\d+) (\S+) +(.*)$",
+            line,
+        )
+        assert m, f"unexpected --check line: {line!r}"
+        assert int(m.group(2)) == len(STAGES)
+        states[m.group(3)] = m.group(4)
+    return states
+
+
+def one_line(stderr: str) -> str:
+    lines = stderr.strip().splitlines()
+    assert len(lines) == 1, stderr
+    return lines[0]
+
+
+def fake_installation(root: Path, bashrc_extra: str = "") -> Path:
+    """An OpenFOAM-12 folder whose etc/bashrc sets what the real one sets
+    for the guard (version, project dir, lib dir), and nothing else."""
+    tree = root / "OpenFOAM-12"
+    (tree / "etc").mkdir(parents=True)
+    (tree / "etc/bashrc").write_text(
+        "export WM_PROJECT_VERSION=12\n"
+        'export WM_PROJECT_DIR="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." '
+        '&& pwd -P)"\n'
+        'export FOAM_LIBBIN="$WM_PROJECT_DIR/platforms/lib"\n'
+        f'export FAKE_SETTINGS="$*"\n{bashrc_extra}'
+    )
+    return tree
+
+
+def test_check_on_empty_cache_reports_every_stage_missing(tmp_path: Path) -> None:
+    cache = tmp_path / "cache"
+    proc = setup("--check", env={"COHESIVEFOAM_CACHE": str(cache)})
+    assert proc.returncode == 1, proc.stderr
+    states = stage_states(proc.stdout)
+    assert list(states) == STAGES
+    for stage in BUILD_STAGES + ["verify"]:
+        assert states[stage] == "missing", (stage, states[stage])
+    assert not cache.exists(), "--check created files"
+
+
+def test_check_trusts_only_stamps_of_this_source(tmp_path: Path) -> None:
+    """A stage is done only with a stamp holding the recorded sha256 and the
+    tree in place; a stamp of another source does not count."""
+    root = tmp_path / "openfoam-12"
+    (root / "OpenFOAM-12").mkdir(parents=True)
+    (root / "stamps").mkdir()
+    for stage in ("unpack", "tools"):
+        (root / "stamps" / stage).write_text(recorded_sha256() + "\n")
+    (root / "stamps/OpenFOAM").write_text("0" * 64 + "\n")
+    proc = setup("--check", env={"COHESIVEFOAM_CACHE": str(tmp_path)})
+    assert proc.returncode == 1
+    states = stage_states(proc.stdout)
+    assert states["unpack"].startswith("done")
+    assert states["tools"].startswith("done")
+    assert states["OpenFOAM"] == "missing"
+    # without the tree no stamp counts
+    (root / "OpenFOAM-12").rmdir()
+    states = stage_states(
+        setup("--check", env={"COHESIVEFOAM_CACHE": str(tmp_path)}).stdout
+    )
+    assert states["unpack"] == "missing"
+
+
+def test_bad_checksum_fails_before_unpacking(tmp_path: Path) -> None:
+    src = tmp_path / "src"
+    fake_installation(src)
+    tarball = tmp_path / "openfoam-12-0b487fc.tar.xz"
+    with tarfile.open(tarball, "w:xz") as tar:
+        tar.add(src / "OpenFOAM-12", arcname="OpenFOAM-12")
+    cache = tmp_path / "cache"
+    proc = setup("--source", str(tarball), env={"COHESIVEFOAM_CACHE": str(cache)})
+    assert proc.returncode != 0
+    line = one_line(proc.stderr)
+    assert line.startswith("cohesiveFoam setup [openfoam-12]: FAILED [unpack]: ")
+    assert f"not the recorded {recorded_sha256()}" in line
+    assert "commit 0b487fc" in line, "says where to get the source"
+    assert not cache.exists(), "touched the cache before validating the source"
+
+
+def test_missing_source_names_where_to_get_it(tmp_path: Path) -> None:
+    proc = setup(
+        env={
+            "COHESIVEFOAM_CACHE": str(tmp_path / "cache"),
+            "COHESIVEFOAM_OF12_SOURCE": str(tmp_path / "nowhere.tar.xz"),
+        }
+    )
+    assert proc.returncode != 0
+    line = one_line(proc.stderr)
+    assert "FAILED [unpack]: --source" in line and "no such file" in line
+    assert "--source or COHESIVEFOAM_OF12_SOURCE" in line
+    assert not (tmp_path / "cache").exists()
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--bogus"], "unknown option '--bogus'"),
+        (["-j", "0"], "-j '0': expected a whole number >= 1"),
+        (["-j", "two"], "-j 'two': expected a whole number >= 1"),
+        (["--source"], "--source needs a tarball path"),
+        (["--exec"], "--exec needs a command"),
+    ],
+)
+def test_bad_option_is_one_line(tmp_path: Path, args: list[str], message: str) -> None:
+    proc = setup(*args, env={"COHESIVEFOAM_CACHE": str(tmp_path / "cache")})
+    assert proc.returncode != 0
+    assert message in one_line(proc.stderr)
+    assert not (tmp_path / "cache").exists()
+
+
+def test_unknown_platform_is_one_line() -> None:
+    proc = subprocess.run(
+        [str(TOP / "etc/setup"), "--platform", "openfoam-13", "--check"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert proc.returncode != 0
+    assert "--platform 'openfoam-13': valid are v1912" in one_line(proc.stderr)
+
+
+def test_installation_must_be_an_openfoam12_folder(tmp_path: Path) -> None:
+    tree = fake_installation(tmp_path)
+    renamed = tree.rename(tmp_path / "OpenFOAM-dev")
+    proc = setup("--installation", str(renamed), "--check")
+    assert proc.returncode != 0
+    assert "must be named OpenFOAM-12" in one_line(proc.stderr)
+    proc = setup("--installation", str(tmp_path / "none"), "--check")
+    assert "no etc/bashrc there" in one_line(proc.stderr)
+
+
+def test_exec_without_platform_says_how_to_build(tmp_path: Path) -> None:
+    proc = setup("--exec", "true", env={"COHESIVEFOAM_CACHE": str(tmp_path)})
+    assert proc.returncode != 0
+    line = one_line(proc.stderr)
+    assert (
+        "OpenFOAM-12 platform not built: run etc/setup --platform openfoam-12" in line
+    )
+
+
+def test_clean_environment_from_a_v1912_shell(tmp_path: Path) -> None:
+    """From a shell with the project's v1912 etc/bashrc sourced, the
+    OpenFOAM-12 steps see none of it: env -i plus OpenFOAM-12's bashrc with
+    the platform's settings."""
+    assert FOAM_ENV.get("WM_PROJECT_VERSION") == "v1912"
+    tree = fake_installation(tmp_path)
+    proc = setup("--installation", str(tree), "--exec", "env", base=FOAM_ENV)
+    assert proc.returncode == 0, proc.stderr
+    env = dict(line.split("=", 1) for line in proc.stdout.splitlines() if "=" in line)
+    assert env["WM_PROJECT_VERSION"] == "12"
+    assert env["PATH"] == "/usr/bin:/bin"
+    assert env["FAKE_SETTINGS"] == (
+        "WM_MPLIB=SYSTEMOPENMPI SCOTCH_TYPE=system ZOLTAN_TYPE=none METIS_TYPE=none"
+    )
+    leaked = sorted(
+        k for k in env if k.startswith(("COHESIVEFOAM_", "FOAM_USER", "LD_LIBRARY"))
+    )
+    assert leaked == [], leaked
+
+
+@pytest.mark.parametrize(
+    ("extra", "reason"),
+    [
+        ("export LD_LIBRARY_PATH=/usr/lib\n", "LD_LIBRARY_PATH holds /usr/lib"),
+        (
+            "export LD_LIBRARY_PATH=/opt/x:/usr/lib/openmpi-system\n",
+            "LD_LIBRARY_PATH holds /usr/lib/openmpi-system",
+        ),
+        ("export WM_PROJECT_VERSION=v1912\n", 'WM_PROJECT_VERSION is "v1912"'),
+        ("export FOAM_LIBBIN=/usr/lib\n", 'FOAM_LIBBIN is "/usr/lib"'),
+    ],
+)
+def test_guard_refuses_an_environment_mixing_v1912(
+    tmp_path: Path, extra: str, reason: str
+) -> None:
+    tree = fake_installation(tmp_path, extra)
+    marker = tmp_path / "ran"
+    proc = setup("--installation", str(tree), "--exec", "touch", str(marker))
+    assert proc.returncode != 0
+    line = one_line(proc.stderr)
+    assert "FAILED [environment]: not a clean OpenFOAM-12 environment: " in line
+    assert reason in line
+    assert not marker.exists(), "the command ran despite the guard"
+
+
+def test_installation_check_builds_nothing(tmp_path: Path) -> None:
+    tree = fake_installation(tmp_path / "opt")
+    cache = tmp_path / "cache"
+    proc = setup(
+        "--installation", str(tree), "--check", env={"COHESIVEFOAM_CACHE": str(cache)}
+    )
+    assert proc.returncode == 1
+    states = stage_states(proc.stdout)
+    for stage in BUILD_STAGES:
+        assert states[stage].startswith("not needed"), (stage, states[stage])
+    assert states["verify"] == "missing"  # the fake has no foamRun
+    assert not cache.exists()
+
+
+# ---------------------------------------------------------------------------
+# The built platform
+
+
+@pytest.fixture(scope="module")
+def built() -> None:
+    if setup("--check").returncode != 0:
+        pytest.skip(
+            "OpenFOAM-12 platform not built: run etc/setup --platform openfoam-12"
+        )
+
+
+@pytest.mark.usefixtures("built")
+def test_foamrun_resolves_openfoam12_libraries() -> None:
+    proc = setup(
+        "--exec",
+        "bash",
+        "-c",
+        'ldd "$(command -v foamRun)"; echo "TREE=$WM_PROJECT_DIR"',
+    )
+    assert proc.returncode == 0, proc.stderr
+    tree = proc.stdout.rsplit("TREE=", 1)[1].strip()
+    libs = dict(
+        (parts[0], parts[2])
+        for parts in (line.split() for line in proc.stdout.splitlines())
+        if len(parts) >= 3 and parts[1] == "=>"
+    )
+    for lib in ("libOpenFOAM.so", "libPstream.so", "libfiniteVolume.so"):
+        assert libs[lib].startswith(tree + "/"), (lib, libs[lib])
