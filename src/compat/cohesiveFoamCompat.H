@@ -1,0 +1,272 @@
+/*---------------------------------------------------------------------------*\
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+-------------------------------------------------------------------------------
+Namespace
+    Foam::compat
+
+Description
+    The few API differences between ESI OpenFOAM v1912 (Debian's, the
+    default platform) and the OpenFOAM Foundation's OpenFOAM-12 that the
+    project's closures and function objects meet, behind one spelling that
+    compiles against both (issue 17, item 2):
+
+        compat::                        v1912 / OpenFOAM-12
+        getOrDefault<T>(dict, k, d)     getOrDefault / lookupOrDefault
+        get<T>(dict, k)                 get / lookup<T>
+        readEntry(dict, k, val)         readEntry / val = lookup<T>
+        findObject<T>(db, name)         findObject / foundObject+lookupObject
+        Enum<E>                         Enum / none (NamedEnum needs the
+                                        count and a names[] specialisation)
+
+    Which API: ESI's wmake rules define OPENFOAM=<version> (1912 here); the
+    Foundation defines no version macro, so its absence selects OpenFOAM-12.
+    COHESIVEFOAM_FOUNDATION / COHESIVEFOAM_ESI say which one was chosen.
+
+    compat::Enum on OpenFOAM-12 keeps the v1912 interface the project uses
+    (construction from {value, name} pairs, get, getOrDefault, found,
+    names, both operator[]) and its error: an unknown name is a FatalIOError
+    at the entry, listing the valid names.
+
+SourceFiles
+    (header only)
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef cohesiveFoamCompat_H
+#define cohesiveFoamCompat_H
+
+#include "dictionary.H"
+#include "objectRegistry.H"
+
+#if defined(OPENFOAM)
+    #define COHESIVEFOAM_ESI OPENFOAM
+    #include "Enum.H"
+#else
+    #define COHESIVEFOAM_FOUNDATION 1
+    #include "wordList.H"
+    #include <initializer_list>
+    #include <utility>
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace compat
+{
+
+//- The entry key of dict as a T, or deflt when there is none
+template<class T>
+inline T getOrDefault(const dictionary& dict, const word& key, const T& deflt)
+{
+    #ifdef COHESIVEFOAM_ESI
+    return dict.getOrDefault<T>(key, deflt);
+    #else
+    return dict.lookupOrDefault<T>(key, deflt);
+    #endif
+}
+
+
+//- The entry key of dict as a T; FatalIOError when it is missing
+template<class T>
+inline T get(const dictionary& dict, const word& key)
+{
+    #ifdef COHESIVEFOAM_ESI
+    return dict.get<T>(key);
+    #else
+    return dict.lookup<T>(key);
+    #endif
+}
+
+
+//- Read the mandatory entry key of dict into val
+template<class T>
+inline void readEntry(const dictionary& dict, const word& key, T& val)
+{
+    #ifdef COHESIVEFOAM_ESI
+    dict.readEntry(key, val);
+    #else
+    val = dict.lookup<T>(key);
+    #endif
+}
+
+
+//- The object name of type Type in db, or nullptr
+template<class Type>
+inline const Type* findObject(const objectRegistry& db, const word& name)
+{
+    #ifdef COHESIVEFOAM_ESI
+    return db.findObject<Type>(name);
+    #else
+    return
+        db.foundObject<Type>(name)
+      ? &db.lookupObject<Type>(name)
+      : nullptr;
+    #endif
+}
+
+
+#ifdef COHESIVEFOAM_ESI
+
+template<class EnumType>
+using Enum = Foam::Enum<EnumType>;
+
+#else
+
+/*---------------------------------------------------------------------------*\
+                            Class Enum Declaration
+\*---------------------------------------------------------------------------*/
+
+//- Names of the values of an enumeration, with v1912's Enum interface
+template<class EnumType>
+class Enum
+{
+    // Private Data
+
+        wordList names_;
+
+        List<int> values_;
+
+
+    // Private Member Functions
+
+        //- Index of name in names_, or -1
+        label find(const word& name) const
+        {
+            forAll(names_, i)
+            {
+                if (names_[i] == name)
+                {
+                    return i;
+                }
+            }
+            return -1;
+        }
+
+        //- Index of e in values_, or -1
+        label find(const EnumType e) const
+        {
+            forAll(values_, i)
+            {
+                if (values_[i] == int(e))
+                {
+                    return i;
+                }
+            }
+            return -1;
+        }
+
+        //- The value named by the entry key of dict; FatalIOError naming
+        //  the entry and the valid names when the name is unknown
+        EnumType lookup(const word& key, const dictionary& dict) const
+        {
+            const word name(dict.lookup<word>(key));
+            const label i = find(name);
+            if (i < 0)
+            {
+                FatalIOErrorInFunction(dict)
+                    << key << ' ' << name << " is not in enumeration: "
+                    << names_ << nl << exit(FatalIOError);
+            }
+            return EnumType(values_[i]);
+        }
+
+
+public:
+
+    // Constructors
+
+        //- Construct from {value, name} pairs
+        explicit Enum
+        (
+            std::initializer_list<std::pair<EnumType, const char*>> list
+        )
+        :
+            names_(list.size()),
+            values_(list.size())
+        {
+            label i = 0;
+            for (const auto& pair : list)
+            {
+                names_[i] = pair.second;
+                values_[i] = int(pair.first);
+                ++i;
+            }
+        }
+
+
+    // Member Functions
+
+        //- The names, in construction order
+        const wordList& names() const
+        {
+            return names_;
+        }
+
+        //- Is name one of the names?
+        bool found(const word& name) const
+        {
+            return find(name) >= 0;
+        }
+
+        //- The value named by the entry key of dict (mandatory)
+        EnumType get(const word& key, const dictionary& dict) const
+        {
+            return lookup(key, dict);
+        }
+
+        //- The value named by the entry key of dict, deflt when there is
+        //  no such entry; an unknown name is still an error
+        EnumType getOrDefault
+        (
+            const word& key,
+            const dictionary& dict,
+            const EnumType deflt
+        ) const
+        {
+            return dict.found(key) ? lookup(key, dict) : deflt;
+        }
+
+
+    // Member Operators
+
+        //- The value of name; FatalError when it is unknown
+        EnumType operator[](const word& name) const
+        {
+            const label i = find(name);
+            if (i < 0)
+            {
+                FatalErrorInFunction
+                    << name << " is not in enumeration: " << names_ << nl
+                    << exit(FatalError);
+            }
+            return EnumType(values_[i]);
+        }
+
+        //- The name of e; FatalError when e has no name
+        const word& operator[](const EnumType e) const
+        {
+            const label i = find(e);
+            if (i < 0)
+            {
+                FatalErrorInFunction
+                    << "value " << int(e) << " has no name in enumeration: "
+                    << names_ << nl << exit(FatalError);
+            }
+            return names_[i];
+        }
+};
+
+#endif
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace compat
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
