@@ -257,6 +257,95 @@ def test_installation_check_builds_nothing(tmp_path: Path) -> None:
     assert not cache.exists()
 
 
+def stub_cache(cache: Path) -> Path:
+    """A cache whose tree is unpacked (stamped) but whose wmake is a stub:
+    it records each call, leaves one object file per directory, and fails on
+    the directory named in <tree>/fail-on.  Nothing is compiled."""
+    tree = fake_installation(
+        cache / "openfoam-12", 'export PATH="$WM_PROJECT_DIR/bin:$PATH"\n'
+    )
+    (tree / "bin").mkdir()
+    wmake = tree / "bin/wmake"
+    wmake.write_text(
+        "#!/bin/bash\n"
+        'dir="${@: -1}"\n'
+        'echo "$dir" >> "$WM_PROJECT_DIR/wmake-calls"\n'
+        'if [ "$(cat "$WM_PROJECT_DIR/fail-on" 2>/dev/null)" = "$dir" ]\n'
+        'then echo "stub: error in $dir"; exit 1; fi\n'
+        'mkdir -p "$WM_PROJECT_DIR/platforms/$dir"\n'
+        'touch "$WM_PROJECT_DIR/platforms/$dir/unit.o"\n'
+    )
+    wmake.chmod(0o755)
+    for sub in ("src/Pstream", "src/OSspecific/POSIX"):
+        allwmake = tree / sub / "Allwmake"
+        allwmake.parent.mkdir(parents=True)
+        allwmake.write_text(f"#!/bin/bash\nexec wmake -j 1 {sub}\n")
+        allwmake.chmod(0o755)
+    stamps = cache / "openfoam-12/stamps"
+    stamps.mkdir()
+    for stage in ("unpack", "tools"):
+        (stamps / stage).write_text(recorded_sha256() + "\n")
+    return tree
+
+
+def times_table(cache: Path) -> dict[str, dict[str, str]]:
+    lines = (cache / "openfoam-12/build-times.tsv").read_text().splitlines()
+    header = lines[0].split("\t")
+    rows = [dict(zip(header, line.split("\t"), strict=True)) for line in lines[1:]]
+    return {row["stage"]: row for row in rows}
+
+
+def test_stages_fail_in_one_line_and_resume(tmp_path: Path) -> None:
+    """With a stub wmake: a failing directory stops its stage with one line
+    naming the stage and its log; the next run skips the completed stages,
+    re-runs the failed one and adds up its time over both runs."""
+    cache = tmp_path / "cache"
+    env = {"COHESIVEFOAM_CACHE": str(cache)}
+    if not stage_states(setup("--check", env=env).stdout)["packages"] == "done":
+        pytest.skip("build packages missing: the stage test would install them")
+    tree = stub_cache(cache)
+    (tree / "fail-on").write_text("src/finiteVolume\n")
+
+    first = setup(env=env)
+    assert first.returncode != 0
+    log = cache / "openfoam-12/logs/finiteVolume.log"
+    assert one_line(first.stderr) == (
+        "cohesiveFoam setup [openfoam-12]: FAILED [finiteVolume]: "
+        f"src/finiteVolume did not build: see {log}"
+    )
+    assert "stub: error in src/finiteVolume" in log.read_text()
+    assert "stage 4/12 OpenFOAM: [3/3] src/OpenFOAM (elapsed" in first.stdout
+    assert re.search(
+        r"stage 4/12 OpenFOAM: done in \S+ \(cpu \d+s, 3 units", first.stdout
+    )
+    assert "stage 2/12 unpack: done earlier" in first.stdout
+    assert (cache / "openfoam-12/stamps/OpenFOAM").is_file()
+    assert not (cache / "openfoam-12/stamps/finiteVolume").exists()
+    assert times_table(cache)["OpenFOAM"]["runs"] == "1"
+
+    (tree / "fail-on").unlink()
+    (tree / "wmake-calls").unlink()
+    second = setup(env=env)
+    assert "stage 4/12 OpenFOAM: done earlier" in second.stdout
+    calls = (tree / "wmake-calls").read_text().split()
+    assert "src/OpenFOAM" not in calls and calls[0] == "src/fileFormats"
+    assert calls[-1] == "applications/utilities/parallelProcessing/reconstructPar"
+    table = times_table(cache)
+    assert table["finiteVolume"]["runs"] == "2"
+    # the 7 directories of the stage: 6 in the failed run, 1 in this one
+    assert table["finiteVolume"]["units"] == "7"
+    assert set(table) == set(BUILD_STAGES[2:])  # unpack, tools: stamped
+    # the stub built no foamRun: the last stage says what is missing
+    assert second.returncode != 0
+    line = one_line(second.stderr)
+    assert line.startswith(
+        "cohesiveFoam setup [openfoam-12]: FAILED [verify]: missing products: foamRun"
+    )
+    states = stage_states(setup("--check", env=env).stdout)
+    assert all(states[s].startswith("done") for s in BUILD_STAGES), states
+    assert states["verify"] == "missing"
+
+
 # ---------------------------------------------------------------------------
 # The built platform
 
