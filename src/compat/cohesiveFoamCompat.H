@@ -15,6 +15,7 @@ Description
         get<T>(dict, k)                 get / lookup<T>
         readEntry(dict, k, val)         readEntry / val = lookup<T>
         findObject<T>(db, name)         findObject / foundObject+lookupObject
+        timeName(runTime)               timeName() / name()
         Enum<E>                         Enum / none (NamedEnum needs the
                                         count and a names[] specialisation)
 
@@ -37,6 +38,7 @@ SourceFiles
 
 #include "dictionary.H"
 #include "objectRegistry.H"
+#include "Time.H"
 
 #if defined(OPENFOAM)
     #define COHESIVEFOAM_ESI OPENFOAM
@@ -102,6 +104,17 @@ inline const Type* findObject(const objectRegistry& db, const word& name)
         db.foundObject<Type>(name)
       ? &db.lookupObject<Type>(name)
       : nullptr;
+    #endif
+}
+
+
+//- The name of the current time (its time directory)
+inline word timeName(const Time& runTime)
+{
+    #ifdef COHESIVEFOAM_ESI
+    return runTime.timeName();
+    #else
+    return runTime.name();
     #endif
 }
 

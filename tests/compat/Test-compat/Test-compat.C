@@ -48,11 +48,16 @@ const char* yesNo(const bool b)
 } // End anonymous namespace
 
 
-// compat::findObject needs a registry, hence a case: it is instantiated here
-// so that both platforms compile it, and exercised by the solver tests
+// compat::findObject and compat::timeName need a case: they are compiled
+// here on both platforms, and run by the solver tests
 const regIOobject* findG(const objectRegistry& db)
 {
     return compat::findObject<regIOobject>(db, "g");
+}
+
+word timeNameOf(const Time& runTime)
+{
+    return compat::timeName(runTime);
 }
 
 
