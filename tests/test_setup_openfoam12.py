@@ -7,6 +7,7 @@ the built platform is skipped with one line saying how to build it.
 
 from __future__ import annotations
 
+import fcntl
 import os
 import re
 import subprocess
@@ -344,6 +345,22 @@ def test_stages_fail_in_one_line_and_resume(tmp_path: Path) -> None:
     states = stage_states(setup("--check", env=env).stdout)
     assert all(states[s].startswith("done") for s in BUILD_STAGES), states
     assert states["verify"] == "missing"
+
+
+def test_second_build_at_once_is_refused(tmp_path: Path) -> None:
+    cache = tmp_path / "cache"
+    env = {"COHESIVEFOAM_CACHE": str(cache)}
+    if not stage_states(setup("--check", env=env).stdout)["packages"] == "done":
+        pytest.skip("build packages missing: the stage test would install them")
+    tree = stub_cache(cache)
+    with open(cache / "openfoam-12/build.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        proc = setup(env=env)
+    assert proc.returncode != 0
+    assert "another etc/setup --platform openfoam-12 is building" in one_line(
+        proc.stderr
+    )
+    assert not (tree / "wmake-calls").exists(), "built while locked"
 
 
 # ---------------------------------------------------------------------------
