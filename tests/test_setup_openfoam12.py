@@ -260,8 +260,9 @@ def test_installation_check_builds_nothing(tmp_path: Path) -> None:
 
 def stub_cache(cache: Path) -> Path:
     """A cache whose tree is unpacked (stamped) but whose wmake is a stub:
-    it records each call, leaves one object file per directory, and fails on
-    the directory named in <tree>/fail-on.  Nothing is compiled."""
+    it records each call, leaves one object file per directory, fails on the
+    directory named in <tree>/fail-on and takes 12 s for the one in
+    <tree>/slow-on.  Nothing is compiled."""
     tree = fake_installation(
         cache / "openfoam-12", 'export PATH="$WM_PROJECT_DIR/bin:$PATH"\n'
     )
@@ -273,6 +274,8 @@ def stub_cache(cache: Path) -> Path:
         'echo "$dir" >> "$WM_PROJECT_DIR/wmake-calls"\n'
         'if [ "$(cat "$WM_PROJECT_DIR/fail-on" 2>/dev/null)" = "$dir" ]\n'
         'then echo "stub: error in $dir"; exit 1; fi\n'
+        'if [ "$(cat "$WM_PROJECT_DIR/slow-on" 2>/dev/null)" = "$dir" ]\n'
+        "then sleep 12; fi\n"
         'mkdir -p "$WM_PROJECT_DIR/platforms/$dir"\n'
         'touch "$WM_PROJECT_DIR/platforms/$dir/unit.o"\n'
     )
@@ -326,8 +329,15 @@ def test_stages_fail_in_one_line_and_resume(tmp_path: Path) -> None:
 
     (tree / "fail-on").unlink()
     (tree / "wmake-calls").unlink()
-    second = setup(env=env)
+    (tree / "slow-on").write_text("src/fvConstraints\n")
+    second = setup(env={**env, "COHESIVEFOAM_OF12_PROGRESS": "5"})
     assert "stage 4/12 OpenFOAM: done earlier" in second.stdout
+    # a long directory reports its progress while it builds
+    assert re.search(
+        r"stage 8/12 fvSupport: \[4/11\] src/fvConstraints: 3 units compiled "
+        r"in this stage \(elapsed",
+        second.stdout,
+    ), second.stdout
     calls = (tree / "wmake-calls").read_text().split()
     assert "src/OpenFOAM" not in calls and calls[0] == "src/fileFormats"
     assert calls[-1] == "applications/utilities/parallelProcessing/reconstructPar"
