@@ -402,3 +402,59 @@ def test_foamrun_resolves_openfoam12_libraries() -> None:
     )
     for lib in ("libOpenFOAM.so", "libPstream.so", "libfiniteVolume.so"):
         assert libs[lib].startswith(tree + "/"), (lib, libs[lib])
+
+
+def v1912_objects(ld_debug: str) -> list[str]:
+    """The shared objects that LD_DEBUG=files output shows initialised from
+    where Debian's v1912 keeps its libraries: /usr/lib itself (system
+    libraries live in /usr/lib/x86_64-linux-gnu) and /usr/lib/openmpi-system
+    (v1912's libPstream), also seen as /lib/... (merged /usr)."""
+    paths = re.findall(r"calling init: (\S+)", ld_debug)
+    return sorted(
+        {
+            p
+            for p in paths
+            if re.fullmatch(r"(/usr)?/lib/([^/]+|openmpi-system/[^/]+)", p)
+        }
+    )
+
+
+def test_v1912_objects_are_found_in_a_v1912_run() -> None:
+    """The detector of the built-platform test, on a v1912 binary: it must
+    see Debian's libOpenFOAM there (and nothing in a plain system tool)."""
+    env = {**FOAM_ENV, "LD_DEBUG": "files"}
+    run = subprocess.run(
+        ["foamDictionary", "-help"], env=env, capture_output=True, text=True
+    )
+    found = v1912_objects(run.stderr)
+    assert {"/lib/libOpenFOAM.so", "/usr/lib/libOpenFOAM.so"} & set(found), found
+    assert "/usr/lib/openmpi-system/libPstream.so" in found
+    plain = subprocess.run(["ls", "/"], env=env, capture_output=True, text=True)
+    assert "calling init:" in plain.stderr
+    assert v1912_objects(plain.stderr) == []
+
+
+@pytest.mark.slow
+@pytest.mark.usefixtures("built")
+def test_fluidised_bed_runs_on_openfoam12_only(tmp_path: Path) -> None:
+    """The stock multiphaseEuler fluidisedBed for two time steps with its
+    run-time libraries (fieldAverage): every library loaded is the tree's,
+    none is v1912's from /usr/lib."""
+    case = tmp_path / "fluidisedBed"
+    script = (
+        'set -e; cp -r "$WM_PROJECT_DIR/tutorials/multiphaseEuler/fluidisedBed" "$1"'
+        '; cd "$1"; blockMesh > log.blockMesh'
+        '; for f in 0/alpha.*.orig; do cp "$f" "${f%.orig}"; done'
+        "; setFields > log.setFields"
+        "; foamDictionary -entry endTime -set 4e-4 system/controlDict > /dev/null"
+        '; LD_DEBUG=files foamRun > log.foamRun 2> ld.log; echo "TREE=$WM_PROJECT_DIR"'
+    )
+    proc = setup("--exec", "bash", "-c", script, "_", str(case))
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    tree = proc.stdout.rsplit("TREE=", 1)[1].strip()
+    assert "End" in (case / "log.foamRun").read_text()
+    ld = (case / "ld.log").read_text()
+    assert v1912_objects(ld) == []
+    for lib in ("libmultiphaseEuler.so", "libfieldFunctionObjects.so"):
+        loaded = [p for p in re.findall(r"calling init: (\S+)", ld) if p.endswith(lib)]
+        assert loaded and all(p.startswith(tree + "/") for p in loaded), (lib, loaded)
