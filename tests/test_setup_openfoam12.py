@@ -366,10 +366,15 @@ def test_second_build_at_once_is_refused(tmp_path: Path) -> None:
     with open(cache / "openfoam-12/build.lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
         proc = setup(env=env)
+        states = stage_states(setup("--check", env=env).stdout)
     assert proc.returncode != 0
     assert "another etc/setup --platform openfoam-12 is building" in one_line(
         proc.stderr
     )
+    # --check names the stage being built (the first missing one) and its log
+    log = cache / "openfoam-12/logs/OpenFOAM.log"
+    assert states["OpenFOAM"] == f"missing (being built now, log {log})"
+    assert states["finiteVolume"] == "missing"
     assert not (tree / "wmake-calls").exists(), "built while locked"
 
 
