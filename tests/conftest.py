@@ -90,3 +90,23 @@ def stock_fluidised_bed(tmp_path: Path) -> Path:
         STOCK_TUTORIALS / "multiphase/twoPhaseEulerFoam/RAS/fluidisedBed",
         tmp_path / "fluidisedBed",
     )
+
+
+def pytest_report_header() -> list[str]:
+    """Which platforms this run tests (issue 17): v1912 always, OpenFOAM-12
+    when etc/setup --platform openfoam-12 has built it."""
+    check = subprocess.run(
+        [str(TOP / "etc/setup"), "--platform", "openfoam-12", "--check"],
+        capture_output=True,
+        text=True,
+    )
+    of12 = (
+        "tested"
+        if check.returncode == 0
+        else "not built, its tests skip (build: etc/setup --platform openfoam-12)"
+    )
+    return [
+        f"cohesiveFoam platforms: v1912 (Debian's "
+        f"{FOAM_ENV.get('COHESIVEFOAM_OPENFOAM_VERSION', '?')}) tested; "
+        f"openfoam-12 {of12}"
+    ]
