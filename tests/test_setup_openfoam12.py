@@ -443,8 +443,9 @@ def test_v1912_objects_are_found_in_a_v1912_run() -> None:
 @pytest.mark.usefixtures("built")
 def test_fluidised_bed_runs_on_openfoam12_only(tmp_path: Path) -> None:
     """The stock multiphaseEuler fluidisedBed for two time steps with its
-    run-time libraries (fieldAverage): every library loaded is the tree's,
-    none is v1912's from /usr/lib."""
+    run-time libraries (fieldAverage), then decomposePar (scotch): every
+    library loaded is the tree's, none is v1912's from /usr/lib (where
+    Debian also keeps a libPstream, libscotchDecomp and libmetisDecomp)."""
     case = tmp_path / "fluidisedBed"
     script = (
         'set -e; cp -r "$WM_PROJECT_DIR/tutorials/multiphaseEuler/fluidisedBed" "$1"'
@@ -452,14 +453,24 @@ def test_fluidised_bed_runs_on_openfoam12_only(tmp_path: Path) -> None:
         '; for f in 0/alpha.*.orig; do cp "$f" "${f%.orig}"; done'
         "; setFields > log.setFields"
         "; foamDictionary -entry endTime -set 4e-4 system/controlDict > /dev/null"
-        '; LD_DEBUG=files foamRun > log.foamRun 2> ld.log; echo "TREE=$WM_PROJECT_DIR"'
+        "; LD_DEBUG=files foamRun > log.foamRun 2> ld.foamRun"
+        "; LD_DEBUG=files decomposePar > log.decomposePar 2> ld.decomposePar"
+        '; echo "TREE=$WM_PROJECT_DIR"'
     )
     proc = setup("--exec", "bash", "-c", script, "_", str(case))
     assert proc.returncode == 0, proc.stderr[-3000:]
     tree = proc.stdout.rsplit("TREE=", 1)[1].strip()
     assert "End" in (case / "log.foamRun").read_text()
-    ld = (case / "ld.log").read_text()
-    assert v1912_objects(ld) == []
-    for lib in ("libmultiphaseEuler.so", "libfieldFunctionObjects.so"):
-        loaded = [p for p in re.findall(r"calling init: (\S+)", ld) if p.endswith(lib)]
-        assert loaded and all(p.startswith(tree + "/") for p in loaded), (lib, loaded)
+    assert (case / "processor1").is_dir()
+    expected = {
+        "foamRun": ("libmultiphaseEuler.so", "libfieldFunctionObjects.so"),
+        "decomposePar": ("libscotchDecomp.so", "libPstream.so"),
+    }
+    for app, libs in expected.items():
+        ld = (case / f"ld.{app}").read_text()
+        assert v1912_objects(ld) == [], app
+        inits = re.findall(r"calling init: (\S+)", ld)
+        for lib in libs:
+            loaded = [p for p in inits if p.endswith("/" + lib)]
+            assert loaded, (app, lib)
+            assert all(p.startswith(tree + "/") for p in loaded), (app, loaded)
