@@ -252,10 +252,18 @@ def test_installation_check_builds_nothing(tmp_path: Path) -> None:
     )
     assert proc.returncode == 1
     states = stage_states(proc.stdout)
-    for stage in BUILD_STAGES:
+    for stage in ["packages", *BUILD_STAGES]:
         assert states[stage].startswith("not needed"), (stage, states[stage])
     assert states["verify"] == "missing"  # the fake has no foamRun
     assert not cache.exists()
+    # building with an installation builds and installs nothing, and fails
+    # in its last stage when the installation lacks the utilities
+    proc = setup("--installation", str(tree), env={"COHESIVEFOAM_CACHE": str(cache)})
+    assert proc.returncode != 0
+    assert "stage 1/12 packages: not needed" in proc.stdout
+    line = one_line(proc.stderr)
+    assert "FAILED [verify]: missing products: foamRun" in line
+    assert not (tree / "platforms").exists()
 
 
 def stub_cache(cache: Path) -> Path:
