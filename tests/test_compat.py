@@ -29,7 +29,7 @@ EXPECTED = [
     "w hello",
     "m exact",
     "mDefault winitzki",
-    "names 2(winitzki exact)",
+    "names winitzki exact",
     "found yes no",
     "value exact",
 ]

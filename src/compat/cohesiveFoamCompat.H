@@ -47,6 +47,7 @@ SourceFiles
     #define COHESIVEFOAM_FOUNDATION 1
     #include "wordList.H"
     #include <initializer_list>
+    #include <string>
     #include <utility>
 #endif
 
@@ -169,6 +170,18 @@ class Enum
             return -1;
         }
 
+        //- The names as v1912 writes them, "2(winitzki exact)": one line
+        //  whatever the length (OpenFOAM-12 breaks short lists of words)
+        std::string namesLine() const
+        {
+            std::string line(std::to_string(names_.size()) + '(');
+            forAll(names_, i)
+            {
+                line += (i ? " " : "") + names_[i];
+            }
+            return line + ')';
+        }
+
         //- The value named by the entry key of dict; FatalIOError naming
         //  the entry and the valid names when the name is unknown
         EnumType lookup(const word& key, const dictionary& dict) const
@@ -179,7 +192,7 @@ class Enum
             {
                 FatalIOErrorInFunction(dict)
                     << key << ' ' << name << " is not in enumeration: "
-                    << names_ << nl << exit(FatalIOError);
+                    << namesLine().c_str() << nl << exit(FatalIOError);
             }
             return EnumType(values_[i]);
         }
@@ -250,8 +263,8 @@ public:
             if (i < 0)
             {
                 FatalErrorInFunction
-                    << name << " is not in enumeration: " << names_ << nl
-                    << exit(FatalError);
+                    << name << " is not in enumeration: "
+                    << namesLine().c_str() << nl << exit(FatalError);
             }
             return EnumType(values_[i]);
         }
@@ -264,7 +277,7 @@ public:
             {
                 FatalErrorInFunction
                     << "value " << int(e) << " has no name in enumeration: "
-                    << names_ << nl << exit(FatalError);
+                    << namesLine().c_str() << nl << exit(FatalError);
             }
             return names_[i];
         }

@@ -85,7 +85,13 @@ int main(int argc, char* argv[])
         << "w " << w << nl
         << "m " << methodNames[m] << nl
         << "mDefault " << methodNames[mDefault] << nl
-        << "names " << methodNames.names() << nl
+        << "names";
+    // word by word: the two platforms write a list of words differently
+    for (const word& name : methodNames.names())
+    {
+        Info<< ' ' << name;
+    }
+    Info<< nl
         << "found " << yesNo(methodNames.found("exact")) << ' '
         << yesNo(methodNames.found("bogus")) << nl
         << "value " << methodNames[methodNames["exact"]] << endl;
