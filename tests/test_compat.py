@@ -32,6 +32,7 @@ EXPECTED = [
     "names winitzki exact",
     "found yes no",
     "value exact",
+    "tmpNew 7.5",
 ]
 BUILD_HINT = "run etc/setup --platform openfoam-12"
 

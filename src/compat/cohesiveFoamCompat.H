@@ -16,6 +16,7 @@ Description
         readEntry(dict, k, val)         readEntry / val = lookup<T>
         findObject<T>(db, name)         findObject / foundObject+lookupObject
         timeName(runTime)               timeName() / name()
+        tmpNew<T>(args...)              tmp<T>::New / tmp<T>(new T(args...))
         Enum<E>                         Enum / none (NamedEnum needs the
                                         count and a names[] specialisation)
 
@@ -39,6 +40,9 @@ SourceFiles
 #include "dictionary.H"
 #include "objectRegistry.H"
 #include "Time.H"
+#include "tmp.H"
+
+#include <utility>
 
 #if defined(OPENFOAM)
     #define COHESIVEFOAM_ESI OPENFOAM
@@ -48,7 +52,6 @@ SourceFiles
     #include "wordList.H"
     #include <initializer_list>
     #include <string>
-    #include <utility>
 #endif
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -116,6 +119,18 @@ inline word timeName(const Time& runTime)
     return runTime.timeName();
     #else
     return runTime.name();
+    #endif
+}
+
+
+//- A new T managed by tmp, constructed from args
+template<class T, class... Args>
+inline tmp<T> tmpNew(Args&&... args)
+{
+    #ifdef COHESIVEFOAM_ESI
+    return tmp<T>::New(std::forward<Args>(args)...);
+    #else
+    return tmp<T>(new T(std::forward<Args>(args)...));
     #endif
 }
 

@@ -17,6 +17,7 @@ Description
         names      compat::Enum::names
         found      compat::Enum::found of "exact" and "bogus"
         value      compat::Enum::operator[](word) and back
+        tmpNew     sum of compat::tmpNew<scalarField>(3, 2.5)
     An entry "bad" is read with compat::Enum::get: an unknown name there is a
     FatalIOError (non-zero exit) whose message lists the valid names.
 
@@ -24,6 +25,7 @@ Description
 
 #include "cohesiveFoamCompat.H"
 #include "IFstream.H"
+#include "scalarField.H"
 
 #include <iostream>
 
@@ -94,7 +96,9 @@ int main(int argc, char* argv[])
     Info<< nl
         << "found " << yesNo(methodNames.found("exact")) << ' '
         << yesNo(methodNames.found("bogus")) << nl
-        << "value " << methodNames[methodNames["exact"]] << endl;
+        << "value " << methodNames[methodNames["exact"]] << nl
+        << "tmpNew "
+        << sum(compat::tmpNew<scalarField>(label(3), scalar(2.5))()) << endl;
 
     if (dict.found("bad"))
     {
