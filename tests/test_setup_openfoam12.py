@@ -357,8 +357,10 @@ def test_stages_fail_in_one_line_and_resume(tmp_path: Path) -> None:
     # the stub built no foamRun: the last stage says what is missing
     assert second.returncode != 0
     line = one_line(second.stderr)
+    # blockMesh is on the PATH (Debian's v1912 in /usr/bin), not in the tree
     assert line.startswith(
-        "cohesiveFoam setup [openfoam-12]: FAILED [verify]: missing products: foamRun"
+        "cohesiveFoam setup [openfoam-12]: FAILED [verify]: missing products: "
+        "foamRun blockMesh setFields"
     )
     states = stage_states(setup("--check", env=env).stdout)
     assert all(states[s].startswith("done") for s in BUILD_STAGES), states
