@@ -1132,7 +1132,12 @@ def test_a_second_tool_on_the_same_study_is_refused(tmp_path: Path) -> None:
     # the lock went with its owner: the study continues
     again = regime_map(tmp_path, "--end-time", "0.25")
     assert again.returncode == 0, again.stdout + again.stderr
-    assert "done earlier" in again.stdout or "resumed" in again.stdout
+    # resumed, done earlier, or (when SIGINT came before the first complete
+    # time, as on a loaded machine) run again from the start: the point ends
+    # done in every case
+    assert "NBo48_aCoh0.01_u5: done" in again.stdout or "resumed" in again.stdout, (
+        again.stdout
+    )
 
 
 def test_solvers_of_a_killed_tool_are_ended_and_the_state_corrected(
