@@ -517,18 +517,7 @@ def test_restart_continuity(
     # the project's kinetic theory without cohesion (the stock model's bulk
     # viscosity restarts from zero, so the stock model does not restart
     # exactly)
-    turbulence = full / "constant/turbulenceProperties.particles"
-    text = (
-        turbulence.read_text()
-        .replace("RASModel kineticTheory;", "RASModel cohesiveKineticTheory;")
-        .replace(
-            "kineticTheoryCoeffs\n    {",
-            "kineticTheoryCoeffs\n    {\n        cohesionModel none;",
-        )
-    )
-    assert "cohesionModel none;" in text
-    assert "cohesiveKineticTheory" in text
-    turbulence.write_text(text)
+    _cohesive_kinetic_theory(full)
     set_control(
         full,
         IN_RUN,
