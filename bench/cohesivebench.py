@@ -1007,56 +1007,44 @@ def section_throughput(bench: Bench, mode: Mode, repeats: int, rows: list[Row]) 
             for r, b in zip(rates[label], rates[baseline], strict=True)
             if math.isfinite(r) and math.isfinite(b)
         ]
-        rows.append(
-            Row(
-                "throughput",
-                label,
+        defaults = "defaults" in label
+
+        def row(
+            metric: str,
+            unit: str,
+            samples: list[float],
+            label: str = label,
+            **extra: object,
+        ) -> Row:
+            return Row("throughput", label, metric, unit, cells, samples, **extra)  # type: ignore[arg-type]
+
+        point_h = [POINT_SECONDS / r for r in rates[label]]
+        rows += [
+            row(
                 "bed-seconds per core-hour",
                 "s/h",
-                cells,
                 rates[label],
                 baseline=baseline,
                 ratios=ratios,
-                target=">= 10 x stock (defaults)" if "defaults" in label else "",
+                target=">= 10 x stock (defaults)" if defaults else "",
                 notes=note,
-            )
-        )
-        rows.append(
-            Row(
-                "throughput",
-                label,
-                "mean time step",
-                "s",
-                cells,
-                dts[label],
-                notes=note,
-            )
-        )
-        point_h = [POINT_SECONDS / r for r in rates[label]]
-        rows.append(
-            Row(
-                "throughput",
-                label,
+            ),
+            row("mean time step", "s", dts[label], notes=note),
+            row(
                 f"projected {POINT_SECONDS:g} s point on 1 core",
                 "h",
-                cells,
                 point_h,
-                target="<= 1/3 h (defaults, 4 d_p)" if "defaults" in label else "",
+                target="<= 1/3 h (defaults, 4 d_p)" if defaults else "",
                 notes=note,
-            )
-        )
-        rows.append(
-            Row(
-                "throughput",
-                label,
+            ),
+            row(
                 f"projected {MAP_POINTS}-point map on {MAP_CORES} cores",
                 "h",
-                cells,
                 [h * MAP_POINTS / MAP_CORES for h in point_h],
-                target="<= 6 h (defaults, 4 d_p)" if "defaults" in label else "",
+                target="<= 6 h (defaults, 4 d_p)" if defaults else "",
                 notes=note + "; points concurrent, one per core",
-            )
-        )
+            ),
+        ]
 
 
 # ---------------------------------------------------------------------------
