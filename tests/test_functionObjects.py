@@ -804,4 +804,71 @@ def test_configuration_errors(
     assert proc.returncode != 0
     text = proc.stdout + proc.stderr
     assert "FATAL IO ERROR" in text
-    assert re.search(rf"Entry {named}\b", text), text[-2000:]
+    assert re.search(rf"Entry '?{named}\b", text), text[-2000:]
+
+
+@pytest.mark.parametrize(
+    ("func", "entries", "valid"),
+    [
+        # Before: "valid range is [0, 1]" for a check that refused 1 (the
+        # bound was 1 - SMALL, printed as 1)
+        (
+            "fluidizationRegime",
+            "alphaMin 1;",
+            "valid is alphaMin >= 0 and alphaMin < 1",
+        ),
+        (
+            "fluidizationRegime",
+            "FBubbling 1.5;",
+            "valid is FBubbling >= 0 and FBubbling <= 1",
+        ),
+        (
+            "fluidizationRegime",
+            "FBubbleless 0.5;",
+            "valid is FBubbleless >= 0.8 (FBubbling) and FBubbleless <= 1",
+        ),
+        (
+            "bedStatistics",
+            "emulsionAlpha 0;",
+            "valid is emulsionAlpha > 0 and emulsionAlpha <= 1",
+        ),
+        (
+            "bedStatistics",
+            "nHeightBins 0;",
+            "valid is nHeightBins >= 1 and nHeightBins <= 100000",
+        ),
+        (
+            "bedStatistics",
+            "writePrecision 18;",
+            "valid is writePrecision >= 1 and writePrecision <= 17",
+        ),
+        (
+            "shearYieldRatio",
+            "tauShear Theta.particles; tauYield nut.particles; RtauMax 1e-5;",
+            "valid is RtauMax > 0.0001 (RtauMin) and finite",
+        ),
+    ],
+)
+def test_range_errors_state_the_enforced_bound(
+    site_foam: Runner,
+    meshed_bed: Path,
+    tmp_path: Path,
+    func: str,
+    entries: str,
+    valid: str,
+) -> None:
+    """Every bounded function-object entry is read by the project's one
+    range reader (strictEntries.H): the error names the entry, its
+    dictionary and the range as it is enforced."""
+    case = clone(meshed_bed, tmp_path / "bad")
+    set_control(
+        case,
+        f'    {func} {{ #includeEtc "caseDicts/postProcessing/{func}" {entries} }}',
+        endTime="0.0004",
+    )
+    proc = site_foam(["twoPhaseEulerFoam"], cwd=case, log="log.run", check=False)
+    assert proc.returncode != 0
+    text = " ".join((proc.stdout + proc.stderr).split())
+    assert "FATAL IO ERROR" in text
+    assert f"system/controlDict.functions.{func}" in text, text[-2000:]
+    assert valid in text, text[-2000:]

@@ -567,10 +567,10 @@ def test_divergence_guard_writes_a_complete_time(foam: Runner, tmp_path: Path) -
     foam(["cohesiveTwoPhaseEulerFoam"], cwd=reference, log="log.reference")
     expected = written_files(reference / last)
     assert "uniform/time" in expected
-    # all but Ur = U1 - U2, which the stock write.H derives for viewing and
-    # no restart reads (not yet written by the guard: see the report)
-    assert written_files(case / last) == expected - {"Ur"}
-    for name in ("alpha.particles", "U.particles", "p_rgh", "T.particles"):
+    # Ur = U1 - U2 included, which the stock write.H derives for viewing
+    assert "Ur" in expected
+    assert written_files(case / last) == expected
+    for name in ("alpha.particles", "U.particles", "p_rgh", "T.particles", "Ur"):
         assert rel_diff(field(case, last, name), field(reference, last, name)) == 0
 
     # latestTime is that time, and the run continues from it (smaller step)

@@ -117,6 +117,18 @@ public:
         return bounds(lower, true);
     }
 
+    //- x >= lower and finite
+    static bounds finiteAtLeast(const scalar lower)
+    {
+        return bounds(lower, false, inf(), true);
+    }
+
+    //- x > lower and finite
+    static bounds finiteAbove(const scalar lower)
+    {
+        return bounds(lower, true, inf(), true);
+    }
+
     //- Is the value inside (never for a NaN)?
     bool contains(const scalar x) const
     {
@@ -148,6 +160,10 @@ public:
         {
             os  << key << (lowerOpen_ ? " > " : " >= ") << lower_
                 << lowerNote.c_str();
+            if (upperOpen_)
+            {
+                os  << " and finite";
+            }
         }
         else if (hasUpper)
         {
@@ -220,6 +236,26 @@ inline scalar readBounded
 )
 {
     scalar value = deflt;
+    if (dict.readIfPresent(key, value))
+    {
+        checkRange(dict, key, value, b, "", "", reason);
+    }
+    return value;
+}
+
+
+//- An optional integer entry within b (the default is not checked); a
+//  non-integer value is an error of the dictionary's reader
+inline label readBoundedLabel
+(
+    const dictionary& dict,
+    const word& key,
+    const label deflt,
+    const bounds& b,
+    const string& reason = ""
+)
+{
+    label value = deflt;
     if (dict.readIfPresent(key, value))
     {
         checkRange(dict, key, value, b, "", "", reason);

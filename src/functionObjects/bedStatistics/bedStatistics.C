@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "bedStatistics.H"
+#include "strictEntries.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -199,16 +200,21 @@ Foam::functionObjects::bedStatistics::bedStatistics
 
 bool Foam::functionObjects::bedStatistics::read(const dictionary& dict)
 {
+    using namespace strictEntries;
+
     cohesivePhaseFunctionObject::read(dict);
 
     UName_ = fieldName(dict, "U");
     pTensileName_ = fieldName(dict, "pTensile");
     pCompressiveName_ = fieldName(dict, "pCompressive");
 
-    alphaMin_ = readScalarInRange(dict, "alphaMin", 0.05, 0, 1 - SMALL);
-    emulsionAlpha_ = readScalarInRange(dict, "emulsionAlpha", 0.3, SMALL, 1);
-    nHeightBins_ = readLabelInRange(dict, "nHeightBins", 50, 1, 100000);
-    nAlphaBins_ = readLabelInRange(dict, "nAlphaBins", 100, 1, 100000);
+    alphaMin_ = readBounded(dict, "alphaMin", 0.05, bounds(0, false, 1, true));
+    emulsionAlpha_ =
+        readBounded(dict, "emulsionAlpha", 0.3, bounds(0, true, 1, false));
+    nHeightBins_ =
+        readBoundedLabel(dict, "nHeightBins", 50, bounds(1, false, 1e5, false));
+    nAlphaBins_ =
+        readBoundedLabel(dict, "nAlphaBins", 100, bounds(1, false, 1e5, false));
 
     if (alphaCounts_.size() != nAlphaBins_)
     {

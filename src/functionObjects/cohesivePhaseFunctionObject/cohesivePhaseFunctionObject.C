@@ -19,56 +19,6 @@ Foam::word Foam::functionObjects::cohesivePhaseFunctionObject::fieldName
 }
 
 
-Foam::scalar
-Foam::functionObjects::cohesivePhaseFunctionObject::readScalarInRange
-(
-    const dictionary& dict,
-    const word& key,
-    const scalar deflt,
-    const scalar minValue,
-    const scalar maxValue
-) const
-{
-    const scalar value = dict.lookupOrDefault<scalar>(key, deflt);
-
-    if (!(value >= minValue && value <= maxValue))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry " << key << " = " << value << " of " << type()
-            << " '" << name() << "' is out of range: valid range is ["
-            << minValue << ", " << maxValue << "]"
-            << exit(FatalIOError);
-    }
-
-    return value;
-}
-
-
-Foam::label
-Foam::functionObjects::cohesivePhaseFunctionObject::readLabelInRange
-(
-    const dictionary& dict,
-    const word& key,
-    const label deflt,
-    const label minValue,
-    const label maxValue
-) const
-{
-    const label value = dict.lookupOrDefault<label>(key, deflt);
-
-    if (value < minValue || value > maxValue)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry " << key << " = " << value << " of " << type()
-            << " '" << name() << "' is out of range: valid range is ["
-            << minValue << ", " << maxValue << "]"
-            << exit(FatalIOError);
-    }
-
-    return value;
-}
-
-
 bool Foam::functionObjects::cohesivePhaseFunctionObject::sampleNow()
 {
     const Time& runTime = time();
@@ -446,7 +396,10 @@ bool Foam::functionObjects::cohesivePhaseFunctionObject::read
     }
 
     restartOnRestart_ = dict.lookupOrDefault<bool>("restartOnRestart", false);
-    writePrecision_ = readLabelInRange(dict, "writePrecision", 12, 1, 17);
+    writePrecision_ = strictEntries::readBoundedLabel
+    (
+        dict, "writePrecision", 12, strictEntries::bounds(1, false, 17, false)
+    );
 
     return true;
 }

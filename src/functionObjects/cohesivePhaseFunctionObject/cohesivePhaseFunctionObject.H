@@ -138,26 +138,6 @@ protected:
         //- Field name from entry \p key, default \p base + "." + phase
         word fieldName(const dictionary& dict, const word& key) const;
 
-        //- Read a scalar entry in [minValue, maxValue], else FatalIOError
-        scalar readScalarInRange
-        (
-            const dictionary& dict,
-            const word& key,
-            const scalar deflt,
-            const scalar minValue,
-            const scalar maxValue
-        ) const;
-
-        //- Read a label entry in [minValue, maxValue], else FatalIOError
-        label readLabelInRange
-        (
-            const dictionary& dict,
-            const word& key,
-            const label deflt,
-            const label minValue,
-            const label maxValue
-        ) const;
-
         //- Is the field in the registry or in the current time directory?
         template<class Type>
         bool foundField(const word& name) const;

@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "fluidizationRegime.H"
+#include "strictEntries.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -152,6 +153,8 @@ Foam::functionObjects::fluidizationRegime::fluidizationRegime
 
 bool Foam::functionObjects::fluidizationRegime::read(const dictionary& dict)
 {
+    using namespace strictEntries;
+
     cohesivePhaseFunctionObject::read(dict);
 
     readRtauEntries(dict);
@@ -159,16 +162,28 @@ bool Foam::functionObjects::fluidizationRegime::read(const dictionary& dict)
     pTensileName_ = fieldName(dict, "pTensile");
     pCompressiveName_ = fieldName(dict, "pCompressive");
 
-    alphaMin_ = readScalarInRange(dict, "alphaMin", 0.05, 0, 1 - SMALL);
-    emulsionAlpha_ = readScalarInRange(dict, "emulsionAlpha", 0.3, SMALL, 1);
-    FBubbling_ = readScalarInRange(dict, "FBubbling", 0.8, 0, 1);
-    FBubbleless_ = readScalarInRange(dict, "FBubbleless", 0.98, FBubbling_, 1);
-    alphaSpreadMax_ = readScalarInRange(dict, "alphaSpreadMax", 0.03, 0, 1);
-    alphaDifferenceMax_ =
-        readScalarInRange(dict, "alphaDifferenceMax", 0.01, 0, 1);
-    speedMax_ = readScalarInRange(dict, "speedMax", 0.01, 0, GREAT);
-    tensileFractionStationary_ =
-        readScalarInRange(dict, "tensileFractionStationary", 0.5, 0, 1);
+    alphaMin_ = readBounded(dict, "alphaMin", 0.05, bounds(0, false, 1, true));
+    emulsionAlpha_ =
+        readBounded(dict, "emulsionAlpha", 0.3, bounds(0, true, 1, false));
+    FBubbling_ =
+        readBounded(dict, "FBubbling", 0.8, bounds(0, false, 1, false));
+    FBubbleless_ = dict.getOrDefault<scalar>("FBubbleless", 0.98);
+    checkRange
+    (
+        dict, "FBubbleless", FBubbleless_,
+        bounds(FBubbling_, false, 1, false), " (FBubbling)"
+    );
+    alphaSpreadMax_ =
+        readBounded(dict, "alphaSpreadMax", 0.03, bounds(0, false, 1, false));
+    alphaDifferenceMax_ = readBounded
+    (
+        dict, "alphaDifferenceMax", 0.01, bounds(0, false, 1, false)
+    );
+    speedMax_ = readBounded(dict, "speedMax", 0.01, bounds::finiteAtLeast(0));
+    tensileFractionStationary_ = readBounded
+    (
+        dict, "tensileFractionStationary", 0.5, bounds(0, false, 1, false)
+    );
 
     checkKnownEntries
     (

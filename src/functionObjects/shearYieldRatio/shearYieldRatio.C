@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "shearYieldRatio.H"
+#include "strictEntries.H"
 #include "addToRunTimeSelectionTable.H"
 #include <limits>
 
@@ -107,23 +108,22 @@ Foam::functionObjects::shearYieldRatio::shearYieldRatio
 
 bool Foam::functionObjects::shearYieldRatio::read(const dictionary& dict)
 {
+    using namespace strictEntries;
+
     cohesivePhaseFunctionObject::read(dict);
 
     readRtauEntries(dict);
 
-    alphaMin_ = readScalarInRange(dict, "alphaMin", 0.05, 0, 1 - SMALL);
-    RtauMin_ = readScalarInRange(dict, "RtauMin", 1e-4, VSMALL, GREAT);
-    RtauMax_ = readScalarInRange(dict, "RtauMax", 1e4, VSMALL, GREAT);
+    alphaMin_ = readBounded(dict, "alphaMin", 0.05, bounds(0, false, 1, true));
+    RtauMin_ = readBounded(dict, "RtauMin", 1e-4, bounds::finiteAbove(0));
+    RtauMax_ = dict.getOrDefault<scalar>("RtauMax", 1e4);
+    checkRange
+    (
+        dict, "RtauMax", RtauMax_,
+        bounds(RtauMin_, true, bounds::inf(), true), " (RtauMin)"
+    );
 
-    if (RtauMax_ <= RtauMin_)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry RtauMax = " << RtauMax_ << " of " << type() << " '"
-            << name() << "' must be greater than RtauMin = " << RtauMin_
-            << exit(FatalIOError);
-    }
-
-    nBins_ = readLabelInRange(dict, "nBins", 80, 1, 100000);
+    nBins_ = readBoundedLabel(dict, "nBins", 80, bounds(1, false, 1e5, false));
 
     if (counts_.size() != nBins_ + 2)
     {

@@ -113,6 +113,26 @@ void Foam::divergenceGuard::keep()
         copyWritten<volTensorField>(lastGood_);
         copyWritten<surfaceScalarField>(lastGood_);
         copyWritten<surfaceVectorField>(lastGood_);
+
+        // Ur = U1 - U2, which the stock write.H derives at each write time
+        // for viewing (no restart reads it): written too, so that the last
+        // good time holds exactly the files of a normal write
+        lastGood_.append
+        (
+            new volVectorField
+            (
+                IOobject
+                (
+                    "Ur",
+                    runTime.timeName(),
+                    mesh_,
+                    IOobject::NO_READ,
+                    IOobject::NO_WRITE,
+                    false
+                ),
+                fluid_.phase1().U() - fluid_.phase2().U()
+            )
+        );
     }
 }
 
