@@ -17,7 +17,9 @@ import subprocess
 from collections.abc import Sequence
 from pathlib import Path
 
+import numpy as np
 import pytest
+from foamlib import FoamFieldFile
 
 from conftest import TOP
 
@@ -467,6 +469,54 @@ def test_short_parallel_run_writes_its_end_time(checkout: Path) -> None:
     assert (case / "0.01" / "alpha.particles").is_file()
     log = (case / "log.reconstructPar").read_text()
     assert re.search(r"^Time = 0\.01$", log, re.MULTILINE), log[-2000:]
+
+
+@pytest.mark.parallel
+def test_liBed2D_runs_decomposed_like_serially(checkout: Path, tmp_path: Path) -> None:
+    """liBed2D/Allrun -np 2 (what the study tool's ranks per point run):
+    decomposePar, mpirun, reconstructPar of the end time, and the fields of
+    the serial run to the tutorial's solver tolerances (p_rgh relTol 0.01:
+    measured 2.8e-5 in alpha, 2.5e-5 with the energy equations; exact
+    agreement with tight tolerances is test_solver's)."""
+    case = tutorial(checkout, "liBed2D")
+    serial = tmp_path / "serial"
+    shutil.copytree(case, serial, symlinks=True)
+    shutil.copytree(case.parent / "common", tmp_path / "common", symlinks=True)
+    for directory in (case, serial):  # the fields as computed, not rounded
+        control = directory / "system/controlDict"
+        control.write_text(
+            re.sub(
+                r"(?m)^writePrecision\s+\d+;", "writePrecision 17;", control.read_text()
+            )
+        )
+    env = bashrc_env(checkout)
+    args = ["-resolution", "preview", "-endTime", "0.002"]
+    proc = run(["./Allrun", "-np", "2", *args], cwd=case, env=env, timeout=1800)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    assert "(2 processes)" in proc.stdout
+    assert (case / "processor1" / "0.002" / "alpha.particles").is_file()
+    assert "numberOfSubdomains 2;" in (case / "system/runOptions").read_text()
+    proc = run(["./Allrun", *args], cwd=serial, env=env, timeout=1800)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    assert not list(serial.glob("processor*"))  # -np defaults to 1 here
+
+    def values(directory: Path, name: str) -> np.ndarray:
+        internal = FoamFieldFile(directory / "0.002" / name).internal_field
+        return np.asarray(internal, dtype=float)
+
+    # the particle momentum alpha U (U.particles alone is, where there are
+    # no particles, the velocity of an absent phase)
+    compared = {
+        name: (values(case, name), values(serial, name))
+        for name in ("alpha.particles", "p_rgh")
+    }
+    compared["alpha U.particles"] = tuple(  # type: ignore[assignment]
+        values(d, "alpha.particles")[:, None] * values(d, "U.particles")
+        for d in (case, serial)
+    )
+    for name, (par, ser) in compared.items():
+        scale = max(float(np.abs(ser).max()), 1e-30)
+        assert float(np.abs(par - ser).max()) / scale < 1e-3, name
 
 
 @pytest.mark.parametrize("args", [["--chek"], ["--check", "extra"], ["-check"]])
