@@ -246,11 +246,13 @@ def test_granular_temperature_mean(site_foam: Runner, synthetic: Path) -> None:
         "nBatches",
         "batchSize",
         "windowStart",
+        "Theta_drift",
     ]
     assert [r[0] for r in rows] == TIMES
     # 4 samples: 4 closed batches of 1 (the standard error is the batch
-    # means' one: 4 batches are enough to have one), window from time 1
-    assert [r[4:] for r in rows][-1] == ["4", "1", "1"]
+    # means' one: 4 batches are enough to have one), window from time 1;
+    # the drift needs 8 batches
+    assert [r[4:] for r in rows][-1] == ["4", "1", "1", "nan"]
     w = np.array([0.5, 0.25, 0.5, 0.25])
     theta = 0.01 * np.arange(1, 5)
     expected = np.cumsum(w * theta) / np.cumsum(w)
@@ -381,7 +383,7 @@ def assert_same_outputs(
             # A standard error is a difference of sums (sum_k (N_k - R D_k)^2):
             # it magnifies the reductions' round-off, so it gets 1e3 rtol
             numbers = [h for h in ha if h != "regime"]
-            errors = np.array([h.endswith("_stdErr") for h in numbers])
+            errors = np.array([h.endswith(("_stdErr", "_drift")) for h in numbers])
             for cols, tol in ((~errors, rtol), (errors, 1e3 * rtol)):
                 np.testing.assert_allclose(
                     numeric(ra)[:, cols],

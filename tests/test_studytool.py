@@ -327,6 +327,42 @@ def test_regime_dat_last_line_is_the_verdict(tmp_path: Path) -> None:
     assert r.tensileCellFraction == pytest.approx(0.1)
 
 
+def test_a_drifting_window_is_reported(tmp_path: Path) -> None:
+    """regime.dat's and Theta.dat's _drift columns (batchMeans::drift, the
+    window's halves apart in standard errors): |z| > 3 is a warning naming
+    the average, in the analysis and in the summary; |z| <= 3 and NaN (too
+    few batches) are not."""
+    header = (
+        "time regime F_Rtau_lt_1 alphaSpread alphaBed alphaEmulsion "
+        "meanSolidsSpeed tensileCellFraction F_stdErr alphaBed_stdErr "
+        "alphaEmulsion_stdErr meanSolidsSpeed_stdErr tensileCellFraction_stdErr "
+        "nBatches batchSize windowStart F_drift alphaBed_drift "
+        "alphaEmulsion_drift meanSolidsSpeed_drift tensileCellFraction_drift"
+    )
+    _write(
+        tmp_path / "postProcessing/fluidizationRegime/0/regime.dat",
+        header,
+        [
+            "1.2 bubblingClustering 1 0.13 0.46 0.51 0.018 1 0 0.005 0.0007 "
+            "0.0002 0 22 32 0.5 0 -1.2 2.9 -9.4 nan"
+        ],
+    )
+    _write(
+        tmp_path / "postProcessing/granularTemperatureAverage/0/Theta.dat",
+        "time Theta_instant Theta_mean Theta_stdErr nBatches batchSize "
+        "windowStart Theta_drift",
+        ["1.2 7e-06 6.1e-06 7.8e-08 22 32 0.5 3.5"],
+    )
+    r = analysis.analyse_case(tmp_path)
+    assert r.drifts["meanSolidsSpeed"] == pytest.approx(-9.4)
+    assert "tensileCellFraction" not in r.drifts  # NaN: not known
+    drifting = [w.split()[0] for w in r.warnings if "drifts over" in w]
+    assert sorted(drifting) == ["Theta_mean", "meanSolidsSpeed"]
+    assert "by -9.4 standard errors" in " ".join(r.warnings)
+    text = summary.format_summary(summary.summary_lines(tmp_path))
+    assert text.count("drifts over the averaging window") == 2
+
+
 def test_log_times(tmp_path: Path) -> None:
     log = tmp_path / "log.x"
     log.write_text(
@@ -1570,7 +1606,9 @@ def test_choose_layout_limits() -> None:
     pseudo = study.DEFAULT_TEMPLATE.parent / "liBedPseudo2D"
     assert runner.estimate_cells(pseudo) == 42 * 108 * 3
     assert runner.can_decompose(pseudo)
-    assert not runner.can_decompose(study.DEFAULT_TEMPLATE)  # serial Allrun
+    # liBed2D's Allrun takes -np (runSolver: decomposePar, mpirun,
+    # reconstructPar); an Allrun without it cannot be decomposed
+    assert runner.can_decompose(study.DEFAULT_TEMPLATE)
 
 
 def test_the_cli_prints_its_layout_and_runs_decomposed(tmp_path: Path) -> None:

@@ -51,6 +51,9 @@ class CaseResult:
     #: batch-means standard errors of the time averages, by attribute name
     #: (from regime.dat's and Theta.dat's ``<name>_stdErr`` columns)
     standard_errors: dict[str, float] = field(default_factory=dict)
+    #: stationarity of each time average: its window's second half minus
+    #: its first in standard errors (``<name>_drift`` columns)
+    drifts: dict[str, float] = field(default_factory=dict)
     #: the sampling window of regime.dat: first and last sample time, the
     #: number of closed batches and their size in samples
     window: dict[str, float] = field(default_factory=dict)
@@ -61,6 +64,25 @@ class CaseResult:
 
     def as_dict(self) -> dict[str, Any]:
         return asdict(self)
+
+
+#: |drift| above which a time average is reported as not stationary: the
+#: halves' difference of a stationary series is about standard normal (t
+#: with 7 to 15 degrees of freedom), so |z| > 3 happens by chance in about
+#: 1 % of windows
+DRIFT_LIMIT = 3.0
+
+
+def drift_warnings(drifts: dict[str, float]) -> list[str]:
+    """One warning per time average whose window is not stationary."""
+    return [
+        f"{name} drifts over the averaging window: its second half differs "
+        f"from the first by {z:+.1f} standard errors (|z| > {DRIFT_LIMIT:g}); "
+        "the state is still changing, the standard error understates the "
+        "uncertainty: run longer or start the averaging later"
+        for name, z in drifts.items()
+        if abs(z) > DRIFT_LIMIT
+    ]
 
 
 def _finite(x: float | None) -> float | None:
@@ -219,6 +241,9 @@ def analyse_case(
             se = _finite(float(last.get("Theta_stdErr", "nan")))
             if se is not None:
                 r.standard_errors["Theta_mean"] = se
+            drift = _finite(float(last.get("Theta_drift", "nan")))
+            if drift is not None:
+                r.drifts["Theta_mean"] = drift
 
         guarded("Theta.dat", _theta)
     variance = load("variance.dat")
@@ -270,6 +295,11 @@ def analyse_case(
                 se = _finite(float(last[column.split("_Rtau")[0] + "_stdErr"]))
                 if se is not None:
                     r.standard_errors[name] = se
+                drift = _finite(
+                    float(last.get(column.split("_Rtau")[0] + "_drift", "nan"))
+                )
+                if drift is not None:
+                    r.drifts[name] = drift
             r.window = {
                 "start": float(last["windowStart"]),
                 "end": float(last["time"]),
@@ -278,6 +308,7 @@ def analyse_case(
             }
         if r.F_Rtau_lt_1 is None and "F_Rtau_lt_1" in last:
             r.F_Rtau_lt_1 = _finite(float(last["F_Rtau_lt_1"]))
+        r.warnings.extend(drift_warnings(r.drifts))
         return r
     r.missing.setdefault("regime.dat", outputs.expected_location(case, "regime.dat"))
     verdict = regimes.classify(
@@ -294,4 +325,5 @@ def analyse_case(
     r.regime = verdict.regime
     r.regime_source = "classifier"
     r.reasons = r.reasons + verdict.reasons
+    r.warnings.extend(drift_warnings(r.drifts))
     return r

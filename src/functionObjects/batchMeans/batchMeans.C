@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "batchMeans.H"
+#include "SubList.H"
 #include "scalarField.H"
 #include "SubField.H"
 #include "error.H"
@@ -115,6 +116,37 @@ Foam::scalar Foam::batchMeans::value() const
 }
 
 
+void Foam::batchMeans::ratioAndError
+(
+    const label start,
+    const label n,
+    scalar& ratio,
+    scalar& error
+) const
+{
+    const SubList<scalar> num(batchNum_, n, start);
+    const SubList<scalar> den(batchDen_, n, start);
+
+    const scalar N = sum(num);
+    const scalar D = sum(den);
+    if (mag(D) < VSMALL)
+    {
+        ratio = 0;
+        error = 0;
+        return;
+    }
+
+    ratio = N/D;
+    scalar s2 = 0;
+    forAll(num, k)
+    {
+        s2 += sqr(num[k] - ratio*den[k]);
+    }
+
+    error = sqrt(s2/(n*(n - 1)))/(D/n);
+}
+
+
 Foam::scalar Foam::batchMeans::standardError() const
 {
     const label K = batchNum_.size();
@@ -123,21 +155,37 @@ Foam::scalar Foam::batchMeans::standardError() const
         return std::numeric_limits<scalar>::quiet_NaN();
     }
 
-    const scalar N = sum(batchNum_);
-    const scalar D = sum(batchDen_);
-    if (mag(D) < VSMALL)
+    scalar R = 0;
+    scalar SE = 0;
+    ratioAndError(0, K, R, SE);
+    return SE;
+}
+
+
+Foam::scalar Foam::batchMeans::drift() const
+{
+    const label K = batchNum_.size();
+    if (K < 8)
     {
-        return 0;
+        return std::numeric_limits<scalar>::quiet_NaN();
     }
 
-    const scalar R = N/D;
-    scalar s2 = 0;
-    forAll(batchNum_, k)
+    // An odd batch count leaves the middle batch out
+    const label half = K/2;
+    scalar R1 = 0, SE1 = 0, R2 = 0, SE2 = 0;
+    ratioAndError(0, half, R1, SE1);
+    ratioAndError(K - half, half, R2, SE2);
+
+    const scalar se = sqrt(sqr(SE1) + sqr(SE2));
+    if (se < VSMALL)
     {
-        s2 += sqr(batchNum_[k] - R*batchDen_[k]);
+        // Constant halves: no drift if equal, else an unbounded one
+        return
+            R2 == R1 ? 0
+          : (R2 > R1 ? 1 : -1)*std::numeric_limits<scalar>::infinity();
     }
 
-    return sqrt(s2/(K*(K - 1)))/(D/K);
+    return (R2 - R1)/se;
 }
 
 

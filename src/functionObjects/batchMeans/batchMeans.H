@@ -34,6 +34,15 @@ Description
     batchCorrelation() is the lag-one autocorrelation of the batch ratios,
     a check that the batches are long enough (well below about 0.3).
 
+    drift() is the stationarity check the error needs: the ratio over the
+    second half of the closed batches minus that over the first half, in
+    units of its standard error (each half's error as above),
+        z = (R_2 - R_1)/sqrt(SE_1^2 + SE_2^2).
+    For a stationary series z is about standard normal; a trend over the
+    window (a bed still settling, a plug still rising) makes |z| large,
+    and then SE understates the uncertainty of the value.  NaN with fewer
+    than 8 closed batches; 0 for a constant series.
+
     Restart: state() and the dictionary constructor round-trip every number,
     so that a series split at any sample gives the same value and error.
 
@@ -100,6 +109,16 @@ class batchMeans
         //- Merge the closed batches pairwise and double the batch size
         void mergeBatches();
 
+        //- Ratio and its standard error over closed batches [start,
+        //  start + n) (n >= 2)
+        void ratioAndError
+        (
+            const label start,
+            const label n,
+            scalar& ratio,
+            scalar& error
+        ) const;
+
 
 public:
 
@@ -127,6 +146,10 @@ public:
         //- Lag-one autocorrelation of the closed batches' ratios; NaN with
         //  fewer than three
         scalar batchCorrelation() const;
+
+        //- Difference of the second and first halves' ratios in standard
+        //  errors; NaN with fewer than 8 closed batches
+        scalar drift() const;
 
         //- Number of samples
         label nSamples() const

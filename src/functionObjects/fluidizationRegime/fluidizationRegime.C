@@ -305,6 +305,8 @@ void Foam::functionObjects::fluidizationRegime::sample()
                 " meanSolidsSpeed tensileCellFraction F_stdErr"
                 " alphaBed_stdErr alphaEmulsion_stdErr meanSolidsSpeed_stdErr"
                 " tensileCellFraction_stdErr nBatches batchSize windowStart"
+                " F_drift alphaBed_drift alphaEmulsion_drift"
+                " meanSolidsSpeed_drift tensileCellFraction_drift"
             );
         }
 
@@ -320,7 +322,12 @@ void Foam::functionObjects::fluidizationRegime::sample()
             << ' ' << speedBatches_.standardError()
             << ' ' << tensileBatches_.standardError()
             << ' ' << FBatches_.nBatches() << ' ' << FBatches_.batchSize()
-            << ' ' << windowStart_ << endl;
+            << ' ' << windowStart_
+            << ' ' << FBatches_.drift()
+            << ' ' << alphaBedBatches_.drift()
+            << ' ' << alphaEmulsionBatches_.drift()
+            << ' ' << speedBatches_.drift()
+            << ' ' << tensileBatches_.drift() << endl;
     }
 }
 

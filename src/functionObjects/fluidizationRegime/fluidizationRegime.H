@@ -23,7 +23,15 @@ Description
           nBatches batchSize windowStart
 
     (batch means over the samples so far, see batchMeans; NaN until two
-    batches are closed).  alphaSpread, a pooled spread, has none.
+    batches are closed), and the stationarity check of each average
+
+          F_drift alphaBed_drift alphaEmulsion_drift
+          meanSolidsSpeed_drift tensileCellFraction_drift
+
+    (the second half of the window minus the first in standard errors,
+    batchMeans::drift; NaN until 8 batches): |drift| > 3 means the state
+    still changes over the window and the errors understate the
+    uncertainty.  alphaSpread, a pooled spread, has none.
 
     The statistics are recomputed here (not taken from the other objects,
     which may be absent or configured differently); a few field passes per

@@ -120,7 +120,7 @@ void Foam::functionObjects::granularTemperatureAverage::sample()
     (
         "Theta.dat",
         "time Theta_instant Theta_mean Theta_stdErr nBatches batchSize"
-        " windowStart",
+        " windowStart Theta_drift",
         scalarList
         ({
             instant,
@@ -128,7 +128,8 @@ void Foam::functionObjects::granularTemperatureAverage::sample()
             ThetaBatches_.standardError(),
             scalar(ThetaBatches_.nBatches()),
             scalar(ThetaBatches_.batchSize()),
-            windowStart_
+            windowStart_,
+            ThetaBatches_.drift()
         })
     );
 }

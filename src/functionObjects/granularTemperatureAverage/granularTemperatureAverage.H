@@ -23,8 +23,10 @@ Description
 
     written with the running mean to Theta.dat
     (\c # time Theta_instant Theta_mean Theta_stdErr nBatches batchSize
-    windowStart: the batch-means standard error of the mean, see batchMeans,
-    NaN until two batches are closed, and the time of the first sample).  All cells count (the eps_s
+    windowStart Theta_drift: the batch-means standard error of the mean,
+    see batchMeans, NaN until two batches are closed, the time of the
+    first sample, and the window's drift in standard errors, NaN until 8
+    batches).  All cells count (the eps_s
     weight makes the freeboard negligible).
 
     Restart: both running sums and the sample count are kept in the

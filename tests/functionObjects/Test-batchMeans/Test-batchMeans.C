@@ -67,6 +67,8 @@ int main(int argc, char *argv[])
 
     scalar sumSe2 = 0;
     scalar sumNaive2 = 0;
+    scalar sumZ2 = 0;
+    label nZ = 0;
     scalar sumMean = 0;
     scalar sumMean2 = 0;
     bool layoutOk = true;
@@ -90,6 +92,11 @@ int main(int argc, char *argv[])
         sumMean += m;
         sumMean2 += sqr(m);
         sumSe2 += sqr(bm.standardError());
+        if (std::isfinite(bm.drift()))
+        {
+            sumZ2 += sqr(bm.drift());
+            ++nZ;
+        }
         sumNaive2 += (sxx/n - sqr(m))/(n - 1);
 
         const label K = bm.nBatches();
@@ -133,6 +140,58 @@ int main(int argc, char *argv[])
     );
 
     check(layoutOk, "batch count in [16, 32), power-of-two batch size");
+
+    // 3b. Stationary: drift z about standard normal.  Halves of 8-15
+    // batches: the t-like z has variance ~ (k - 1)/(k - 3) ~ 1.2-1.4
+    const scalar meanZ2 = nZ ? sumZ2/nZ : GREAT;
+    Info<< "AR(1) drift: mean z^2 " << meanZ2 << " over " << nZ
+        << " replicas" << endl;
+    check
+    (
+        nZ == nReplicas && meanZ2 > 0.8 && meanZ2 < 1.8,
+        "stationary series: drift z^2 about 1 (t-distributed halves)"
+    );
+
+    // 3c. The same AR(1) with a linear trend of 24 Var(mean)^(1/2) over
+    // the window (what a settling bed does): the half means differ by 12
+    // of those, each half's SE is ~sqrt(2) of it, so z ~ 6
+    {
+        label nLarge = 0;
+        const label nTrend = 100;
+        for (label r = 0; r < nTrend; ++r)
+        {
+            batchMeans bm(32);
+            scalar x = mu;
+            for (label t = 0; t < n; ++t)
+            {
+                x = mu + phi*(x - mu) + s*rnd.GaussNormal<scalar>();
+                bm.add(x + 24*Foam::sqrt(varMean)*t/n);
+            }
+            nLarge += mag(bm.drift()) > 3;
+        }
+        Info<< "trend 24 SE per window: |z| > 3 in " << nLarge << " of "
+            << nTrend << endl;
+        check(nLarge > 0.8*nTrend, "a trend over the window: |drift| > 3");
+    }
+
+    // 3d. Few batches: NaN; a constant series: 0
+    {
+        batchMeans few(32);
+        for (label t = 0; t < 7; ++t)
+        {
+            few.add(t);
+        }
+        batchMeans flat(32);
+        for (label t = 0; t < 1000; ++t)
+        {
+            flat.add(0.5);
+        }
+        check
+        (
+            !std::isfinite(few.drift()) && flat.drift() == 0,
+            "drift NaN below 8 batches, 0 for a constant series"
+        );
+    }
 
     // 4. Ratio estimator: x weighted by d; iid pairs, so the delta-method
     // SE is known: Var(R) = E[d^2 (x - R)^2]/(n E[d]^2)
