@@ -282,9 +282,41 @@ void Foam::RASModels::cohesiveKineticTheoryModel::solveTheta
             cohesionModel_->dissipationCoeff(tauY, WbyX, da)
         );
 
-        ThetaEqn -= fvm::Sp(-K/(ThetaSqrt + ThetaSmallSqrt), Theta_);
+        using dissipationTermType =
+            kineticTheoryModels::cohesionModel::dissipationTermType;
+        switch (cohesionModel_->dissipationTerm())
+        {
+            case dissipationTermType::sink:
+            {
+                ThetaEqn -= fvm::Sp(-K/(ThetaSqrt + ThetaSmallSqrt), Theta_);
+                break;
+            }
+            case dissipationTermType::source:
+            {
+                // Explicit: a positive source needs no linearisation
+                ThetaEqn -= (K*ThetaSqrt)().internalField();
+                break;
+            }
+            case dissipationTermType::off:
+            {
+                break;
+            }
+        }
         ThetaEqn +=
             (cohesionModel_->pressure(alpha, sigmaC_)*tr(D))().internalField();
+
+        if (cohesionModel_->cohesiveHeating())
+        {
+            // The work of the cohesive shear stress, rho nu_coh 2 dev(D):D
+            // (>= 0), with the cohesive viscosity the momentum equations of
+            // this step used (the previous correct(), after the maxNut
+            // limit): the mean flow's loss to it becomes pseudo-thermal
+            // energy, as the kinetic-collisional stress's does above
+            ThetaEqn -=
+            (
+                (2.0*rho*nuCoh_)*(dev(D) && D)
+            )().internalField();
+        }
     }
 
     ThetaEqn.relax();

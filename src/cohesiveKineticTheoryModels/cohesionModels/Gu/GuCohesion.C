@@ -76,7 +76,8 @@ void Foam::kineticTheoryModels::cohesionModels::Gu::readCoeffs()
         {
             "N_Bo", "Fmax", "alphaCoh1", "alphaCoh2", "alphaCoh3", "aW",
             "alphaA", "alphaC", "delta", "gammaDotSmall", "fPhiCoeffs",
-            "lambertW", "jammingLimit", "shearStress", "scaleBulkViscosity"
+            "lambertW", "jammingLimit", "shearStress", "scaleBulkViscosity",
+            "cohesiveHeating", "dissipationTerm"
         },
         "cohesionModel " + typeName
     );
@@ -165,6 +166,11 @@ void Foam::kineticTheoryModels::cohesionModels::Gu::readCoeffs()
     (
         "scaleBulkViscosity", false
     );
+    cohesiveHeating_ = coeffs.getOrDefault<bool>("cohesiveHeating", false);
+    dissipationTerm_ = dissipationTermTypeNames.getOrDefault
+    (
+        "dissipationTerm", coeffs, dissipationTermType::sink
+    );
 }
 
 
@@ -235,7 +241,9 @@ Foam::kineticTheoryModels::cohesionModels::Gu::Gu
     lambertW_(lambertW::method::winitzki),
     jammingLimit_(jammingLimitType::capped),
     shearStress_(shearStressType::kinetic),
-    scaleBulkViscosity_(false)
+    scaleBulkViscosity_(false),
+    cohesiveHeating_(false),
+    dissipationTerm_(dissipationTermType::sink)
 {
     readCoeffs();
 }

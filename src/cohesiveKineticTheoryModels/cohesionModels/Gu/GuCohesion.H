@@ -83,6 +83,8 @@ Usage
             jammingLimit    capped;   // capped | unlimited
             shearStress     kinetic;  // kinetic | total  (diagnostic R_tau)
             scaleBulkViscosity off;   // scale Lun's bulk viscosity too
+            cohesiveHeating off;      // cohesive shear stress heats Theta
+            dissipationTerm sink;     // alpha_coh,3 term: sink | source | off
             notes           { }       // anything: ignored (your notes)
         }
     \endverbatim
@@ -170,6 +172,8 @@ private:
         jammingLimitType jammingLimit_;
         shearStressType shearStress_;
         bool scaleBulkViscosity_;
+        bool cohesiveHeating_;
+        dissipationTermType dissipationTerm_;
 
 
     // Private Member Functions
@@ -215,6 +219,16 @@ public:
         virtual bool scaleBulkViscosity() const
         {
             return scaleBulkViscosity_;
+        }
+
+        virtual bool cohesiveHeating() const
+        {
+            return cohesiveHeating_;
+        }
+
+        virtual dissipationTermType dissipationTerm() const
+        {
+            return dissipationTerm_;
         }
 
         virtual tmp<volScalarField> sigmaC

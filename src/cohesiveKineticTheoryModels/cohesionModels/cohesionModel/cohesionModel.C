@@ -23,6 +23,18 @@ Foam::kineticTheoryModels::cohesionModel::shearStressTypeNames
 });
 
 
+const Foam::Enum
+<
+    Foam::kineticTheoryModels::cohesionModel::dissipationTermType
+>
+Foam::kineticTheoryModels::cohesionModel::dissipationTermTypeNames
+({
+    { dissipationTermType::sink, "sink" },
+    { dissipationTermType::source, "source" },
+    { dissipationTermType::off, "off" },
+});
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::kineticTheoryModels::cohesionModel::cohesionModel

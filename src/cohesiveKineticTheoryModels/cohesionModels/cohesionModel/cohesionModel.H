@@ -70,6 +70,19 @@ public:
 
     static const Enum<shearStressType> shearStressTypeNames;
 
+    //- What the alpha_coh,3 term does to the pseudo-thermal energy: a sink
+    //  (Gu et al. as restated in docs/model.md, the default), a source (the
+    //  sign of a public implementation, blastFoam's cohesionModel/Gu) or
+    //  nothing; an unsettled reading (issue 13), hence a switch
+    enum class dissipationTermType
+    {
+        sink,
+        source,
+        off
+    };
+
+    static const Enum<dissipationTermType> dissipationTermTypeNames;
+
 
 protected:
 
@@ -146,6 +159,19 @@ public:
         virtual bool scaleBulkViscosity() const
         {
             return false;
+        }
+
+        //- Does the cohesive shear stress do work on the pseudo-thermal
+        //  energy (as the kinetic-collisional stress does)?
+        virtual bool cohesiveHeating() const
+        {
+            return false;
+        }
+
+        //- The alpha_coh,3 term: sink, source or off
+        virtual dissipationTermType dissipationTerm() const
+        {
+            return dissipationTermType::sink;
         }
 
         //- Cohesive stress scale sigma_c = F_coh,max/d_p^2 [Pa]
