@@ -1,5 +1,5 @@
 """Closures of cohesionModels::Gu (src/cohesiveKineticTheoryModels) against an
-independent Python restatement of shared/spec/cohesive-rheology.md, the
+independent Python restatement of docs/model.md, the
 analytic pressure derivative against central differences, the jamming limit,
 finiteness at the limits, and every input check.
 

@@ -342,6 +342,60 @@ def test_regime_classes(
     assert tensile == (1.0 if ptensile < -4 else 0.0)
 
 
+@pytest.mark.parametrize(
+    ("below", "tensile", "expected"),
+    [
+        # F = below/NCELLS exactly at FBubbling = 0.8, and one cell under
+        (4800, 0, "bubblingClustering"),
+        (4799, 0, "bubbling"),
+        # F at FBubbleless = 0.98 in a uniform bed at rest, and one cell under
+        (5880, 0, "bubblelessExpansion"),
+        (5879, 0, "bubblingClustering"),
+        # tensileCellFraction at tensileFractionStationary = 0.5, and under
+        (4800, 3000, "stationary"),
+        (4800, 2999, "bubblingClustering"),
+    ],
+)
+def test_regime_thresholds_are_inclusive(
+    site_foam: Runner,
+    meshed_bed: Path,
+    tmp_path: Path,
+    below: int,
+    tensile: int,
+    expected: str,
+) -> None:
+    """A value exactly at a threshold meets it, here and in the Python rule
+    (cohesivefoam.regimes.classify) applied to the same evidence."""
+    from cohesivefoam.regimes import Evidence, classify
+
+    case = clone(meshed_bed, tmp_path / "regime")
+    cells = np.arange(NCELLS)
+    write_field(case, "1", "alpha.particles", 0.41)
+    write_field(case, "1", "U.particles", [0, 0, 0], "[0 1 -1 0 0 0 0]")
+    write_field(case, "1", "Rtau.particles", np.where(cells < below, 0.5, 2.0))
+    write_field(
+        case,
+        "1",
+        "pTensile.particles",
+        np.where(cells < tensile, -5.0, -1.0),
+        "[1 -1 -2 0 0 0 0]",
+    )
+    write_field(case, "1", "pCompressive.particles", 4.0, "[1 -1 -2 0 0 0 0]")
+    post(site_foam, case, "fluidizationRegime")
+    header, rows = read_dat(out(case, "fluidizationRegime", "regime.dat"))
+    row = dict(zip(header, rows[-1], strict=True))
+    assert row["regime"] == expected, row
+    assert float(row["F_Rtau_lt_1"]) == below / NCELLS
+    assert float(row["tensileCellFraction"]) == tensile / NCELLS
+    names = ("alphaBed", "alphaEmulsion", "alphaSpread", "meanSolidsSpeed")
+    evidence = Evidence(
+        F_Rtau_lt_1=below / NCELLS,
+        tensileCellFraction=tensile / NCELLS,
+        **{n: float(row[n]) for n in names},
+    )
+    assert classify(evidence).regime == expected
+
+
 # --------------------------------------------------------------------------
 # Serial versus parallel
 

@@ -3,7 +3,7 @@ twoPhaseEulerFoam without cohesion, restart continuity, the time-step log
 and the divergence guard on the stock fluidisedBed; serial versus
 METIS-parallel agreement on the reference bed (liBed2D) and, for the
 schemes, on the fluidisedBed.  The 2 s regime-point runs are measurements
-(see the README), not tests."""
+(bench/, docs/throughput.md), not tests."""
 
 from __future__ import annotations
 

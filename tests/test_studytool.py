@@ -89,82 +89,162 @@ BUBBLY = {
     ("F", "bed", "expected"),
     [
         (0.0, BUBBLY, "bubbling"),
-        (down(T.f_clustering), BUBBLY, "bubbling"),
-        (T.f_clustering, BUBBLY, "bubblingClustering"),
-        (up(T.f_clustering), BUBBLY, "bubblingClustering"),
-        (down(T.f_yield), UNIFORM, "bubblingClustering"),
-        (T.f_yield, UNIFORM, "bubblelessExpansion"),
+        (down(T.FBubbling), BUBBLY, "bubbling"),
+        (T.FBubbling, BUBBLY, "bubblingClustering"),
+        (up(T.FBubbling), BUBBLY, "bubblingClustering"),
+        (down(T.FBubbleless), UNIFORM, "bubblingClustering"),
+        (T.FBubbleless, UNIFORM, "bubblelessExpansion"),
         (1.0, UNIFORM, "bubblelessExpansion"),
+        (T.FBubbleless, BUBBLY, "bubblingClustering"),
     ],
 )
 def test_classifier_F_thresholds(
     F: float, bed: dict[str, float], expected: str
 ) -> None:
+    """F exactly at each threshold meets it (the function object's rule)."""
     c = classify(Evidence(F_Rtau_lt_1=F, **bed))
     assert c.regime == expected, c.reasons
 
 
-def test_classifier_transition_zone_is_bubbling_with_a_note() -> None:
-    at = classify(Evidence(F_Rtau_lt_1=T.f_transition))
-    below = classify(Evidence(F_Rtau_lt_1=down(T.f_transition)))
-    assert at.regime == below.regime == "bubbling"
-    assert any("transition" in r for r in at.reasons)
-    assert not any("transition" in r for r in below.reasons)
+def test_classifier_thresholds_are_the_function_object_entries() -> None:
+    """The same names and defaults as the fluidizationRegime template."""
+    template = (
+        HERE.parent / "etc/caseDicts/postProcessing/fluidizationRegime"
+    ).read_text()
+    entries = dict(re.findall(r"(?m)^(\w+)\s+([-+.\deE]+);", template))
+    assert {k: float(entries[k]) for k in T.as_dict()} == T.as_dict()
 
 
-def test_classifier_tensile_dominance_threshold() -> None:
-    base = {"F_Rtau_lt_1": 1.0, "meanSolidsSpeed": 0.0, **UNIFORM}
-    at = classify(Evidence(tensileToCompressive=T.tensile_dominance, **base))
-    below = classify(Evidence(tensileToCompressive=down(T.tensile_dominance), **base))
+def test_classifier_tensile_fraction_threshold() -> None:
+    base = {"F_Rtau_lt_1": 1.0, **UNIFORM}
+    tf = T.tensileFractionStationary
+    at = classify(Evidence(tensileCellFraction=tf, **base))
+    below = classify(Evidence(tensileCellFraction=down(tf), **base))
     assert at.regime == "stationary"
     assert below.regime == "bubblelessExpansion"
-    # tension dominating in a moving bed is not a stationary bed
-    moving = dict(base, meanSolidsSpeed=up(T.still_speed))
-    assert classify(Evidence(tensileToCompressive=2.0, **moving)).regime == (
+    # tension in a moving bed is not a stationary bed; F decides then
+    moving = dict(base, meanSolidsSpeed=up(T.speedMax))
+    assert classify(Evidence(tensileCellFraction=1.0, **moving)).regime == (
         "bubblingClustering"
     )
-    still = dict(base, meanSolidsSpeed=T.still_speed)
-    assert classify(Evidence(tensileToCompressive=2.0, **still)).regime == "stationary"
+    still = dict(base, meanSolidsSpeed=T.speedMax)
+    assert classify(Evidence(tensileCellFraction=1.0, **still)).regime == ("stationary")
+    # at any F, as in the function object
+    low_f = dict(still, F_Rtau_lt_1=0.1)
+    assert classify(Evidence(tensileCellFraction=tf, **low_f)).regime == ("stationary")
+    # not measured (bedStatistics.dat has no such column): not stationary
+    unknown = classify(Evidence(**still))
+    assert unknown.regime == "bubblelessExpansion"
+    assert any("tensileCellFraction not measured" in r for r in unknown.reasons)
 
 
 def test_classifier_bubbleless_bed_is_at_rest() -> None:
-    at = dict(UNIFORM, meanSolidsSpeed=T.still_speed)
-    above = dict(UNIFORM, meanSolidsSpeed=up(T.still_speed))
+    at = dict(UNIFORM, meanSolidsSpeed=T.speedMax)
+    above = dict(UNIFORM, meanSolidsSpeed=up(T.speedMax))
     assert classify(Evidence(F_Rtau_lt_1=1.0, **at)).regime == "bubblelessExpansion"
     assert classify(Evidence(F_Rtau_lt_1=1.0, **above)).regime == "bubblingClustering"
 
 
-def test_classifier_uniformity_threshold_and_channelling() -> None:
+def test_classifier_uniformity_thresholds() -> None:
     tol = 2.0**-7  # exactly representable, so "at" is exact
-    th = Thresholds(uniform_alpha_tol=tol)
-    e = {"F_Rtau_lt_1": 1.0, "alphaBed": 0.5, "alphaEmulsion": 0.5 + tol}
+    th = Thresholds(alphaDifferenceMax=tol)
+    e = {
+        "F_Rtau_lt_1": 1.0,
+        "alphaBed": 0.5,
+        "alphaEmulsion": 0.5 + tol,
+        "alphaSpread": 0.01,
+    }
     assert classify(Evidence(meanSolidsSpeed=0.0, **e), th).regime == (
         "bubblelessExpansion"
     )
-    tighter = Thresholds(uniform_alpha_tol=down(tol))
-    # non-uniform with F about 1: moving -> clustering, at rest -> channelling
-    assert classify(Evidence(meanSolidsSpeed=0.05, **e), tighter).regime == (
-        "bubblingClustering"
-    )
-    resting = classify(Evidence(meanSolidsSpeed=0.0, **e), tighter)
-    assert resting.regime == "stationary"
-    assert any("channelling" in r for r in resting.reasons)
+    tighter = Thresholds(alphaDifferenceMax=down(tol))
+    # non-uniform with F about 1: bubblingClustering, moving or at rest
+    for speed in (0.05, 0.0):
+        assert classify(Evidence(meanSolidsSpeed=speed, **e), tighter).regime == (
+            "bubblingClustering"
+        )
     # the eps_s spread is the other uniformity criterion
-    spread = {"F_Rtau_lt_1": 1.0, "alphaBed": 0.41, "alphaEmulsion": 0.41}
-    assert classify(Evidence(alphaSpread=T.max_alpha_spread, **spread)).regime == (
+    spread = {
+        "F_Rtau_lt_1": 1.0,
+        "alphaBed": 0.41,
+        "alphaEmulsion": 0.41,
+        "meanSolidsSpeed": 0.0,
+    }
+    assert classify(Evidence(alphaSpread=T.alphaSpreadMax, **spread)).regime == (
         "bubblelessExpansion"
     )
-    assert classify(
-        Evidence(alphaSpread=up(T.max_alpha_spread), meanSolidsSpeed=0.05, **spread)
-    ).regime == ("bubblingClustering")
+    assert classify(Evidence(alphaSpread=up(T.alphaSpreadMax), **spread)).regime == (
+        "bubblingClustering"
+    )
+
+
+def test_classifier_unmeasured_uniformity_is_not_bubbleless() -> None:
+    """A criterion without its evidence is not met; the reasons say which."""
+    c = classify(Evidence(F_Rtau_lt_1=1.0))
+    assert c.regime == "bubblingClustering"
+    assert any("alphaSpread not measured" in r for r in c.reasons)
+    assert any("meanSolidsSpeed not measured" in r for r in c.reasons)
 
 
 def test_classifier_thresholds_are_parameters_and_missing_F_is_unknown() -> None:
     e = Evidence(F_Rtau_lt_1=0.7)
     assert classify(e).regime == "bubbling"
-    assert classify(e, Thresholds(f_clustering=0.6)).regime == "bubblingClustering"
+    assert classify(e, Thresholds(FBubbling=0.6)).regime == "bubblingClustering"
     assert classify(Evidence(F_Rtau_lt_1=None)).regime == regimes.UNKNOWN
     assert classify(Evidence(F_Rtau_lt_1=float("nan"))).regime == regimes.UNKNOWN
+    with pytest.raises(regimes.ThresholdError, match="FBubbling <= FBubbleless"):
+        Thresholds(FBubbling=0.99)
+
+
+def test_version_is_the_package_metadata() -> None:
+    """One place: python/pyproject.toml, read back from the metadata."""
+    import tomllib
+
+    import cohesivefoam
+
+    project = tomllib.loads((HERE.parent / "python/pyproject.toml").read_text())
+    assert cohesivefoam.__version__ == project["project"]["version"]
+    init = (HERE.parent / "python/cohesivefoam/__init__.py").read_text()
+    assert project["project"]["version"] not in init
+
+
+def test_repository_root_from_cohesivefoam_dir(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from cohesivefoam import repository_root
+
+    (tmp_path / "etc").mkdir()
+    (tmp_path / "etc/bashrc").write_text("# a checkout\n")
+    monkeypatch.setenv("COHESIVEFOAM_DIR", str(tmp_path))
+    assert repository_root() == tmp_path
+    # not a checkout, or unset: the checkout the package lies in
+    monkeypatch.setenv("COHESIVEFOAM_DIR", str(tmp_path / "nothing"))
+    assert repository_root() == HERE.parent
+    monkeypatch.delenv("COHESIVEFOAM_DIR")
+    assert repository_root() == HERE.parent
+
+
+def test_cohesivefoam_is_on_path_after_bashrc() -> None:
+    proc = subprocess.run(
+        [
+            "bash",
+            "-c",
+            'source "$1/etc/bashrc" && command -v cohesivefoam'
+            " && cohesivefoam --version",
+            "bash",
+            str(HERE.parent),
+        ],
+        env={k: v for k, v in os.environ.items() if k != "COHESIVEFOAM_DIR"},
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert proc.returncode == 0, proc.stderr
+    where, version = proc.stdout.split()
+    assert Path(where) == HERE.parent / "bin/cohesivefoam"
+    import cohesivefoam
+
+    assert version == cohesivefoam.__version__
 
 
 def _rtau_samples(fraction_below_1: float, n: int = 10000) -> np.ndarray:
@@ -240,7 +320,7 @@ def test_classifier_on_synthetic_distributions(
     )
     r = analysis.analyse_case(case)
     assert r.F_Rtau_lt_1 == pytest.approx(fraction, abs=1e-9)
-    assert r.alphaSpread is not None and r.alphaSpread <= T.max_alpha_spread
+    assert r.alphaSpread is not None and r.alphaSpread <= T.alphaSpreadMax
     assert r.regime == expected
     assert r.regime_source == "classifier"
     assert "regime.dat" in r.missing
@@ -261,7 +341,7 @@ def test_alpha_spread_separates_uniform_and_bubbling_beds() -> None:
     assert s_narrow == pytest.approx(np.sqrt(0.2) * 0.02)
     # uniform over 0.10 to 0.60: about 0.5 / sqrt(12)
     assert s_wide == pytest.approx(0.5 / np.sqrt(12), rel=0.01)
-    assert s_narrow <= T.max_alpha_spread < s_wide
+    assert s_narrow <= T.alphaSpreadMax < s_wide
 
 
 def test_fraction_from_series_instantaneous_and_cumulative() -> None:
@@ -1358,10 +1438,10 @@ def test_shorter_end_time_reports_the_shorter_window(tmp_path: Path) -> None:
         (["--end-time", "0"], ["--end-time 0", "after the template's startTime 0"]),
         (["--end-time", "nan"], ["--end-time nan", "finite"]),
         (["--end-time", "inf"], ["--end-time inf", "finite"]),
-        (["--f-clustering", "nan"], ["--f-clustering", "valid is [0, 1]"]),
-        (["--f-yield", "-3"], ["--f-yield", "valid is [0, 1]"]),
-        (["--f-clustering", "0.99"], ["--f-clustering", "f_clustering <= f_yield"]),
-        (["--still-speed", "-1"], ["--still-speed", "valid is >= 0"]),
+        (["--FBubbling", "nan"], ["--FBubbling", "valid is [0, 1]"]),
+        (["--FBubbleless", "-3"], ["--FBubbleless", "valid is [0, 1]"]),
+        (["--FBubbling", "0.99"], ["--FBubbleless", "FBubbling <= FBubbleless"]),
+        (["--speedMax", "-1"], ["--speedMax", "valid is >= 0"]),
         (["--average-from", "-0.1"], ["--average-from -0.1", "valid is 0 <= T"]),
         (["--end-time", "0.5", "--average-from", "0.5"], ["--average-from 0.5"]),
         (["--ranks-per-point", "3", "--cores", "2"], ["--ranks-per-point 3", "1 to"]),

@@ -1,7 +1,7 @@
 """One case's evidence: the function-object outputs reduced to numbers.
 
 The regime is the last line of ``fluidizationRegime/<t>/regime.dat`` when the
-case has it; otherwise the pure classifier of :mod:`cohesivefoam.regimes`
+case has it; otherwise the same rule (:func:`cohesivefoam.regimes.classify`)
 decides from ``shearYieldRatio`` (F.dat, else RtauCDF.dat at R_tau = 1) and
 ``bedStatistics`` (bedStatistics.dat averaged over the window, alphaCDF.dat).
 
@@ -204,7 +204,7 @@ def analyse_case(
                 regimes.alpha_spread(
                     alpha_cdf.column("alpha_upper"),
                     alpha_cdf.column("count"),
-                    t.bed_alpha_min,
+                    t.alphaMin,
                 )
             )
 
@@ -287,7 +287,7 @@ def analyse_case(
             alphaEmulsion=r.alphaEmulsion,
             alphaSpread=r.alphaSpread,
             meanSolidsSpeed=r.meanSolidsSpeed,
-            tensileToCompressive=r.tensileToCompressive,
+            tensileCellFraction=r.tensileCellFraction,
         ),
         t,
     )

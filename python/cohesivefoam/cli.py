@@ -4,6 +4,7 @@ cohesivefoam regime-map --nbo 48,960,3840 --alpha-coh1 0.01,0.05 --u-ratio 5
 cohesivefoam plot regimeMap
 cohesivefoam summary regimeMap/NBo960_aCoh0.05_u5
 cohesivefoam pictures run/liBed2D
+cohesivefoam umf 0.0087=cases/UbyUmf0.5 0.0346=cases/UbyUmf2
 """
 
 from __future__ import annotations
@@ -150,7 +151,8 @@ def _regime_map_parser(sub: argparse._SubParsersAction) -> None:
         help="extra sbatch argument (repeatable, --slurm)",
     )
     th = p.add_argument_group(
-        "classifier thresholds (used when a case has no regime.dat)"
+        "regime thresholds: the fluidizationRegime entries (used when a case "
+        "has no regime.dat)"
     )
     from cohesivefoam.regimes import Thresholds
 
@@ -251,6 +253,14 @@ def main(argv: list[str] | None = None) -> int:
     p_pic.add_argument(
         "--out", type=Path, help="output directory (default CASE/pictures)"
     )
+    from cohesivefoam import umf
+
+    p_umf = sub.add_parser(
+        "umf",
+        help="minimum fluidisation velocity of a velocity sweep",
+        description=(umf.__doc__ or "").splitlines()[0],
+    )
+    umf.add_arguments(p_umf)
     args = parser.parse_args(argv)
 
     if args.version:
@@ -289,6 +299,11 @@ def main(argv: list[str] | None = None) -> int:
             for path in files:
                 print(os.fspath(path))
             return 0
+        if args.command == "umf":
+            try:
+                return umf.run(args)
+            except ValueError as err:
+                raise StudyError(str(err)) from None
     except StudyError as err:
         print(f"cohesivefoam: error: {err}", file=sys.stderr)
         return 2

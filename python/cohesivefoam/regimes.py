@@ -1,29 +1,30 @@
-"""Fluidization-regime classifier (pure: numbers in, regime out).
+"""Fluidization-regime rule for cases without ``regime.dat`` (pure: numbers in,
+regime out).
 
-Criteria of the reference study (docs: /work/shared/spec/reference-case.md),
-with F the fraction of bed cells (over sampled times) with R_tau < 1:
+The fluidizationRegime function object decides a case's regime and writes it
+to ``regime.dat`` (:mod:`cohesivefoam.analysis` reads its last line).  For a
+case that ran without it, :func:`classify` applies the same rule, with the
+same threshold names and defaults as the function object's entries
+(``etc/caseDicts/postProcessing/fluidizationRegime``), to the evidence the
+other function objects wrote; the C++
+(``src/functionObjects/fluidizationRegime``) is the reference.  Applied in
+this order:
 
-- bubbling: F < ``f_clustering`` (0.8); 0.5 <= F < 0.8 is the transition zone
-  (mainly bubbling, small tensile pressure at bubble caps);
-- bubblingClustering: ``f_clustering`` <= F < ``f_yield`` ("F >= 0.8, but not
-  about 1"), or F about 1 with a non-uniform bed that still moves;
-- bubblelessExpansion: F >= ``f_yield`` ("about 1") and a uniform bed at
-  rest: bed and emulsion eps_s equal within ``uniform_alpha_tol``, (when
-  known) the standard deviation of the bed cells' eps_s at most
-  ``max_alpha_spread``, and (when known) mean solids speed <= ``still_speed``;
-- stationary: F >= ``f_yield`` and tensile pressure dominating
-  (``tensileToCompressive >= tensile_dominance``) in a bed at rest (mean
-  solids speed <= ``still_speed`` when known), or F >= ``f_yield`` with a
-  non-uniform bed at rest (gas channelling through one big agglomerate).
+1. stationary: ``tensileCellFraction >= tensileFractionStationary`` and
+   ``meanSolidsSpeed <= speedMax``;
+2. bubblelessExpansion: ``F >= FBubbleless``, ``alphaSpread <=
+   alphaSpreadMax``, ``|alphaBed - alphaEmulsion| <= alphaDifferenceMax`` and
+   ``meanSolidsSpeed <= speedMax``;
+3. bubblingClustering: ``F >= FBubbling``;
+4. bubbling otherwise.
 
-Every threshold is a field of :class:`Thresholds`; comparisons are inclusive
-at the threshold (F = 0.8 is bubblingClustering, as the study's "F >= 0.8").
-The defaults are those of the fluidizationRegime function object
-(FBubbleless 0.98, alphaSpreadMax 0.03, alphaDifferenceMax 0.01, speedMax
-0.01), which decides when the case has its regime.dat; it counts F = 0.8
-exactly as bubbling and decides "stationary" from the fraction of tensile
-cells, which bedStatistics.dat does not have: here the bed-averaged
-``tensileToCompressive`` ratio stands in for it.
+Every comparison is inclusive: a value exactly at a threshold meets the
+criterion it bounds (F = FBubbling is bubblingClustering).  A criterion
+whose evidence was not measured is not met, as in the function object,
+which counts no tensile cells when the pressure fields are absent; the
+reasons name what was missing.  bedStatistics.dat has no tensile-cell
+fraction, so without regime.dat "stationary" cannot be decided (the
+reasons say so).  The study's criteria: docs/reference-case.md.
 """
 
 from __future__ import annotations
@@ -48,28 +49,26 @@ ArrayLike = npt.ArrayLike
 
 @dataclass(frozen=True)
 class Thresholds:
-    """The classifier's thresholds (the study's numbers as defaults)."""
+    """The rule's thresholds: the fluidizationRegime entries and defaults."""
 
-    f_transition: float = 0.5
-    f_clustering: float = 0.8
-    f_yield: float = 0.98
-    uniform_alpha_tol: float = 0.01
-    max_alpha_spread: float = 0.03
-    still_speed: float = 0.01
-    tensile_dominance: float = 1.0
-    bed_alpha_min: float = 0.05
+    FBubbling: float = 0.8
+    FBubbleless: float = 0.98
+    alphaSpreadMax: float = 0.03
+    alphaDifferenceMax: float = 0.01
+    speedMax: float = 0.01
+    tensileFractionStationary: float = 0.5
+    alphaMin: float = 0.05
 
-    #: valid range of each threshold, inclusive (fractions in [0, 1],
-    #: speed and ratio non-negative and finite)
+    #: valid range of each threshold, inclusive, as the function object
+    #: enforces it (FBubbleless is at least FBubbling, checked apart)
     RANGES: ClassVar[dict[str, tuple[float, float]]] = {
-        "f_transition": (0.0, 1.0),
-        "f_clustering": (0.0, 1.0),
-        "f_yield": (0.0, 1.0),
-        "uniform_alpha_tol": (0.0, 1.0),
-        "max_alpha_spread": (0.0, 1.0),
-        "still_speed": (0.0, math.inf),
-        "tensile_dominance": (0.0, math.inf),
-        "bed_alpha_min": (0.0, 1.0),
+        "FBubbling": (0.0, 1.0),
+        "FBubbleless": (0.0, 1.0),
+        "alphaSpreadMax": (0.0, 1.0),
+        "alphaDifferenceMax": (0.0, 1.0),
+        "speedMax": (0.0, math.inf),
+        "tensileFractionStationary": (0.0, 1.0),
+        "alphaMin": (0.0, 1.0),
     }
 
     def __post_init__(self) -> None:
@@ -80,12 +79,15 @@ class Thresholds:
                 raise ThresholdError(
                     name, f"{name} = {value:g} is out of range: valid is {bound}"
                 )
-        if not self.f_transition <= self.f_clustering <= self.f_yield:
+        if self.alphaMin >= 1.0:
             raise ThresholdError(
-                "f_clustering",
-                f"f_transition = {self.f_transition:g}, f_clustering = "
-                f"{self.f_clustering:g}, f_yield = {self.f_yield:g}: valid is "
-                "f_transition <= f_clustering <= f_yield",
+                "alphaMin", f"alphaMin = {self.alphaMin:g}: valid is [0, 1)"
+            )
+        if self.FBubbleless < self.FBubbling:
+            raise ThresholdError(
+                "FBubbleless",
+                f"FBubbleless = {self.FBubbleless:g} is out of range: valid is "
+                f"FBubbling <= FBubbleless <= 1 (FBubbling = {self.FBubbling:g})",
             )
 
     def as_dict(self) -> dict[str, float]:
@@ -102,14 +104,14 @@ class ThresholdError(ValueError):
 
 @dataclass(frozen=True)
 class Evidence:
-    """What the classifier decides from (None: not measured)."""
+    """What the rule decides from (None: not measured)."""
 
     F_Rtau_lt_1: float | None
     alphaBed: float | None = None
     alphaEmulsion: float | None = None
     alphaSpread: float | None = None
     meanSolidsSpeed: float | None = None
-    tensileToCompressive: float | None = None
+    tensileCellFraction: float | None = None
 
 
 @dataclass
@@ -118,85 +120,60 @@ class Classification:
     reasons: list[str] = field(default_factory=list)
 
 
-def _uniform(e: Evidence, t: Thresholds) -> tuple[bool | None, str]:
-    checks: list[bool] = []
-    parts: list[str] = []
-    if e.alphaBed is not None and e.alphaEmulsion is not None:
-        diff = abs(e.alphaBed - e.alphaEmulsion)
-        checks.append(diff <= t.uniform_alpha_tol)
-        parts.append(
-            f"|alphaBed - alphaEmulsion| = {diff:.4g} "
-            f"{'<=' if checks[-1] else '>'} {t.uniform_alpha_tol:g}"
-        )
-    if e.alphaSpread is not None:
-        checks.append(e.alphaSpread <= t.max_alpha_spread)
-        parts.append(
-            f"alphaSpread = {e.alphaSpread:.4g} "
-            f"{'<=' if checks[-1] else '>'} {t.max_alpha_spread:g}"
-        )
-    if not checks:
-        return None, "bed uniformity not measured"
-    return all(checks), "; ".join(parts)
-
-
-def _at_rest(e: Evidence, t: Thresholds) -> bool | None:
-    if e.meanSolidsSpeed is None:
-        return None
-    return abs(e.meanSolidsSpeed) <= t.still_speed
+def _at_most(name: str, value: float | None, limit: float) -> tuple[bool, str]:
+    """``value <= limit`` (False when not measured) and the reason."""
+    if value is None or not math.isfinite(value):
+        return False, f"{name} not measured"
+    ok = value <= limit
+    return ok, f"{name} = {value:.4g} {'<=' if ok else '>'} {limit:g}"
 
 
 def classify(
     evidence: Evidence, thresholds: Thresholds | None = None
 ) -> Classification:
-    """Classify one point; the reasons say which criteria decided."""
+    """The regime by the function object's rule; the reasons say why."""
     t = thresholds if thresholds is not None else Thresholds()
     e = evidence
     F = e.F_Rtau_lt_1
     if F is None or not np.isfinite(F):
         return Classification(UNKNOWN, ["F(R_tau < 1) not available"])
-    if F < t.f_clustering:
-        reasons = [f"F = {F:.4g} < {t.f_clustering:g}"]
-        if F >= t.f_transition:
-            reasons.append(
-                f"transition zone ({t.f_transition:g} <= F < {t.f_clustering:g}): "
-                "mainly bubbling"
-            )
-        return Classification("bubbling", reasons)
-    if F < t.f_yield:
-        return Classification(
-            "bubblingClustering",
-            [f"{t.f_clustering:g} <= F = {F:.4g} < {t.f_yield:g}"],
+    speed = None if e.meanSolidsSpeed is None else abs(e.meanSolidsSpeed)
+    at_rest, why_rest = _at_most("meanSolidsSpeed", speed, t.speedMax)
+
+    tcf = e.tensileCellFraction
+    if tcf is None or not math.isfinite(tcf):
+        why_tension = "tensileCellFraction not measured: stationary not tested"
+        tension = False
+    else:
+        tension = tcf >= t.tensileFractionStationary
+        why_tension = (
+            f"tensileCellFraction = {tcf:.4g} "
+            f"{'>=' if tension else '<'} {t.tensileFractionStationary:g}"
         )
-    reasons = [f"F = {F:.4g} >= {t.f_yield:g} (yield-dominant)"]
-    at_rest = _at_rest(e, t)
-    speed = (
-        "mean solids speed not measured"
-        if at_rest is None
-        else f"mean solids speed {e.meanSolidsSpeed:.4g} "
-        f"{'<=' if at_rest else '>'} {t.still_speed:g}"
-    )
-    if (
-        e.tensileToCompressive is not None
-        and e.tensileToCompressive >= t.tensile_dominance
-        and at_rest is not False
-    ):
-        reasons += [
-            f"tensileToCompressive = {e.tensileToCompressive:.4g} >= "
-            f"{t.tensile_dominance:g} (tension dominates)",
-            speed,
+    if tension and at_rest:
+        return Classification("stationary", [why_tension, why_rest])
+
+    reasons = [why_tension]
+    if F >= t.FBubbleless:
+        diff = (
+            None
+            if e.alphaBed is None or e.alphaEmulsion is None
+            else abs(e.alphaBed - e.alphaEmulsion)
+        )
+        checks = [
+            _at_most("alphaSpread", e.alphaSpread, t.alphaSpreadMax),
+            _at_most("|alphaBed - alphaEmulsion|", diff, t.alphaDifferenceMax),
+            (at_rest, why_rest),
         ]
-        return Classification("stationary", reasons)
-    uniform, why = _uniform(e, t)
-    reasons.append(why)
-    reasons.append(speed)
-    if (uniform is None or uniform) and at_rest is not False:
-        if uniform is None:
-            reasons.append("taken as bubble-less from F alone")
-        return Classification("bubblelessExpansion", reasons)
-    if at_rest and not uniform:
-        reasons.append("non-uniform bed at rest: channelling")
-        return Classification("stationary", reasons)
-    return Classification("bubblingClustering", reasons)
+        reasons.append(f"F = {F:.4g} >= {t.FBubbleless:g}")
+        reasons += [why for _, why in checks]
+        if all(ok for ok, _ in checks):
+            return Classification("bubblelessExpansion", reasons)
+    if F >= t.FBubbling:
+        reasons.append(f"F = {F:.4g} >= {t.FBubbling:g}")
+        return Classification("bubblingClustering", reasons)
+    reasons.append(f"F = {F:.4g} < {t.FBubbling:g}")
+    return Classification("bubbling", reasons)
 
 
 # ---------------------------------------------------------------------------
@@ -267,14 +244,15 @@ def cdf_at(upper: ArrayLike, cdf: ArrayLike, x: float) -> float | None:
 def alpha_spread(
     upper: ArrayLike,
     counts: ArrayLike,
-    bed_alpha_min: float = 0.05,
+    alpha_min: float = 0.05,
 ) -> float | None:
     """Standard deviation of the bed cells' eps_s, from an alphaCDF histogram.
 
     Bed cells are those of the bins whose lower edge is at least
-    ``bed_alpha_min`` (the rest is the freeboard); bin centres stand for the
-    cells (the bins start at 0 and are contiguous).  This is the measure the
-    fluidizationRegime function object writes as ``alphaSpread``.  In the
+    ``alpha_min`` (``Thresholds.alphaMin``; the rest is the freeboard); bin
+    centres stand for the cells (the bins start at 0 and are contiguous).
+    This is the measure the fluidizationRegime function object writes as
+    ``alphaSpread``.  In the
     study's bubble-less case about 80 % of the bed cells lie within eps_s
     0.40 to 0.42: a spread of about 0.01.
     """
@@ -283,7 +261,7 @@ def alpha_spread(
     if u.size == 0:
         return None
     lower = np.concatenate(([0.0], u[:-1]))
-    keep = lower >= bed_alpha_min - 1e-12
+    keep = lower >= alpha_min - 1e-12
     w = n[keep]
     if not keep.any() or w.sum() <= 0:
         return None

@@ -50,12 +50,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, TextIO
 
-from cohesivefoam import outputs, procs, study
+from cohesivefoam import outputs, procs, repository_root, study
 from cohesivefoam.analysis import analyse_case
 from cohesivefoam.regimes import Thresholds
 from cohesivefoam.study import Manifest, Point, StudyError
 
-REPO = Path(__file__).resolve().parents[2]
+REPO = repository_root()
 
 
 @dataclass

@@ -37,7 +37,7 @@ from typing import Any
 
 from foamlib import FoamCase, FoamFile
 
-from cohesivefoam import outputs
+from cohesivefoam import outputs, repository_root
 from cohesivefoam.analysis import CaseResult
 
 #: The template's include file with the cohesive parameters, and its entries.
@@ -49,9 +49,7 @@ DEFAULT_ENTRIES: tuple[str, str, str] = (ENTRY_NBO, ENTRY_ALPHA_COH1, ENTRY_U_RA
 
 MANIFEST = "study.json"
 DONE_MARKER = ".cohesivefoam-done"
-DEFAULT_TEMPLATE = (
-    Path(__file__).resolve().parents[2] / "tutorials/cohesiveFluidisedBed/liBed2D"
-)
+DEFAULT_TEMPLATE = repository_root() / "tutorials/cohesiveFluidisedBed/liBed2D"
 
 STATUSES = ("pending", "running", "done", "failed", "interrupted")
 

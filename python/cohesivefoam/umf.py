@@ -12,14 +12,17 @@ origin of the points below ``packed_fraction`` of the plateau.  The points in
 between (a two-fluid bed loosens before it fluidises, so the rise bends) are
 on neither line.
 
-    python -m cohesivefoam.umf [--window 0.5] [--reference 1.73e-2]
+    cohesivefoam umf [--window 0.5] [--reference 1.73e-2]
         [--plateau-tol 0.05] [--packed-fraction 0.5]
         [--bed-weight PA] [--table umf.dat] U1=CASE1 U2=CASE2 ...
+
+(``python -m cohesivefoam.umf`` runs the same.)
 """
 
 from __future__ import annotations
 
 import argparse
+import sys
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -168,8 +171,8 @@ def _parse_run(text: str) -> tuple[float, Path]:
     return float(u), Path(case)
 
 
-def main(argv: Sequence[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    """The options of ``cohesivefoam umf``."""
     parser.add_argument("runs", nargs="+", type=_parse_run, metavar="U=CASE")
     parser.add_argument(
         "--window",
@@ -182,8 +185,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--packed-fraction", type=float, default=0.5)
     parser.add_argument("--bed-weight", type=float, default=None)
     parser.add_argument("--table", type=Path, default=Path("umf.dat"))
-    args = parser.parse_args(argv)
 
+
+def run(args: argparse.Namespace) -> int:
+    """Fit u_mf to the sweep, write the table and print the result."""
     points = [pressure_drop(case, u, args.window) for u, case in args.runs]
     fit = fit_umf(points, args.plateau_tol, args.packed_fraction)
     write_table(args.table, points, fit, args.reference, args.bed_weight)
@@ -207,6 +212,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     )
     print(f"table: {args.table}")
     return 0
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    from cohesivefoam.cli import main as cli_main
+
+    return cli_main(["umf", *(sys.argv[1:] if argv is None else argv)])
 
 
 if __name__ == "__main__":

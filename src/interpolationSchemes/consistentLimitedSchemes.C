@@ -1,14 +1,21 @@
 /*---------------------------------------------------------------------------*\
-  =========                 |
-  \\      /  F ield         | cohesiveFoam: cohesive-powder fluidization
-   \\    /   O peration     |
-    \\  /    A nd           |
-     \\/     M anipulation  |
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
 -------------------------------------------------------------------------------
 License
-    This file is part of cohesiveFoam, an extension of OpenFOAM.
-    Distributed under the GNU General Public License v3 or later.
+    This file is part of cohesiveFoam, free software under the GNU General
+    Public License v3 or later (GPL-3.0-or-later); see COPYING.
 
+    This file is derivative work of OpenFOAM: it follows, in OpenFOAM v1912,
+        src/finiteVolume/interpolation/surfaceInterpolation/limitedSchemes/
+        limitedLinear/limitedLinear.C
+    and its vanLeer, MUSCL and Minmod namesakes (Copyright (C) 2011-2012
+    OpenFOAM Foundation).
+
+Provenance
+    Sweby (1984), SIAM J. Numer. Anal. 21: TVD limiters; van Leer (1974,
+    1979): vanLeer and MUSCL.
+-------------------------------------------------------------------------------
 Description
     TVD schemes whose limiter is the same on both sides of every face where
     the field is flat across it (flatConsistent), so that serial and

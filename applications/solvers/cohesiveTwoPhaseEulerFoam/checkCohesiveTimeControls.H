@@ -1,3 +1,12 @@
+/*---------------------------------------------------------------------------*\
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+-------------------------------------------------------------------------------
+License
+    This file is part of cohesiveFoam, free software under the GNU General
+    Public License v3 or later (GPL-3.0-or-later); see COPYING.
+\*---------------------------------------------------------------------------*/
+
 // The time controls of system/controlDict in their valid ranges, checked
 // before the first time step and whenever controlDict is re-read: a zero
 // or negative value would stall the run, run it backwards or end in a

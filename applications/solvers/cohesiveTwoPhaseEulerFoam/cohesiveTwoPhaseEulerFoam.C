@@ -1,5 +1,14 @@
 /*---------------------------------------------------------------------------*\
   cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+-------------------------------------------------------------------------------
+License
+    This file is part of cohesiveFoam, free software under the GNU General
+    Public License v3 or later (GPL-3.0-or-later); see COPYING.
+
+    This file is derivative work of OpenFOAM: it follows, in OpenFOAM v1912,
+        applications/solvers/multiphase/twoPhaseEulerFoam/twoPhaseEulerFoam.C
+    (Copyright (C) 2011-2017 OpenFOAM Foundation).
 -------------------------------------------------------------------------------
 Application
     cohesiveTwoPhaseEulerFoam
@@ -17,7 +26,7 @@ Description
     The stock solver's files are included from the SDK at build time
     (createFields.H, pU/UEqns.H, pU/pEqn.H, ...); what changes is here.
 
-    Particle pressure (the scheme; see also the README):
+    Particle pressure (the scheme; see also docs/solver.md):
     - The momentum equations carry the full particle-pressure flux
       pPrime grad(eps_s) explicitly, exactly as the stock pEqn.H does, so
       tension (pPrime < 0) pulls solids together: the physical clustering
@@ -27,7 +36,8 @@ Description
     - With implicitPhasePressure, the implicit phase-pressure operator of
       the alpha equation, laplacian(alpha1 alpha2 pPrimeByA, alpha1), gets
       only the non-negative part:
-          pPrimeByA = (rAU1 (D + posPart(pPrime1)))_f + (rAU2 (D + posPart(pPrime2)))_f
+          pPrimeByA = (rAU1 (D + posPart(pPrime1)))_f
+                    + (rAU2 (D + posPart(pPrime2)))_f
       so its matrix stays diagonally dominant.  The tensile part remains
       explicit, in the flux, bounded twice: MULES keeps alpha1 within
       [0, alphaMax], and the time step keeps the tension Courant number
@@ -61,7 +71,7 @@ Description
     Parallel: the solver links libcohesiveInterpolationSchemes, whose
     consistent* TVD schemes make a decomposed run assemble the serial
     matrices (OpenFOAM's limiters disagree across a processor face where
-    the field is flat); see src/interpolationSchemes and the README.
+    the field is flat); see src/interpolationSchemes and docs/parallel.md.
 
 \*---------------------------------------------------------------------------*/
 

@@ -1,3 +1,12 @@
+/*---------------------------------------------------------------------------*\
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+-------------------------------------------------------------------------------
+License
+    This file is part of cohesiveFoam, free software under the GNU General
+    Public License v3 or later (GPL-3.0-or-later); see COPYING.
+\*---------------------------------------------------------------------------*/
+
 // The implicit phase-pressure diffusivity pPrimeByA of the alpha equation is
 // carried from one time step to the next (it is built in pEqn and used by
 // the next fluid.solve()); it is written with the fields and read back so
@@ -24,7 +33,8 @@ if (implicitPhasePressure)
     {
         Info<< "Reading pPrimeByA for the implicit phase pressure" << nl
             << endl;
-        fluid.pPrimeByA() = tmp<surfaceScalarField>(new surfaceScalarField(pPrimeByA));
+        fluid.pPrimeByA() =
+            tmp<surfaceScalarField>(new surfaceScalarField(pPrimeByA));
     }
 }
 

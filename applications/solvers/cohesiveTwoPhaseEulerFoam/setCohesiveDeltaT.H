@@ -1,3 +1,16 @@
+/*---------------------------------------------------------------------------*\
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+-------------------------------------------------------------------------------
+License
+    This file is part of cohesiveFoam, free software under the GNU General
+    Public License v3 or later (GPL-3.0-or-later); see COPYING.
+
+    This file is derivative work of OpenFOAM: it follows, in OpenFOAM v1912,
+        src/finiteVolume/cfdTools/general/include/setDeltaT.H
+    (Copyright (C) 2011 OpenFOAM Foundation).
+\*---------------------------------------------------------------------------*/
+
 // Adjust the time step to the smallest of the Courant-number limits and
 // log which criterion set it.  CoNum is the stock mixture/relative-velocity
 // Courant number from CourantNos.H.

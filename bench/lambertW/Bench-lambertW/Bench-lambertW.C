@@ -1,5 +1,10 @@
 /*---------------------------------------------------------------------------*\
   cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+-------------------------------------------------------------------------------
+License
+    This file is part of cohesiveFoam, free software under the GNU General
+    Public License v3 or later (GPL-3.0-or-later); see COPYING.
 -------------------------------------------------------------------------------
 Application
     Bench-lambertW
@@ -25,10 +30,11 @@ Description
     fixed random order, cycled, so that the inputs stay in cache and the
     timing is that of the evaluation; shuffled because the exact method
     branches on the range of x, and sorted inputs would be predicted
-    perfectly, unlike the cells of a bed), default 1e7.  The loop is timed by the CPU clock of the
-    thread (what one core delivers, insensitive to other jobs on a shared
-    machine) and by std::chrono::steady_clock (wall); the sum of the results is printed so that
-    the loop cannot be optimised away.
+    perfectly, unlike the cells of a bed), default 1e7.  The loop is timed
+    by the CPU clock of the thread (what one core delivers, insensitive to
+    other jobs on a shared machine) and by std::chrono::steady_clock
+    (wall); the sum of the results is printed so that the loop cannot be
+    optimised away.
 
 \*---------------------------------------------------------------------------*/
 

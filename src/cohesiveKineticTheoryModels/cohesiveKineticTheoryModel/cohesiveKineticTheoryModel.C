@@ -1,5 +1,21 @@
 /*---------------------------------------------------------------------------*\
   cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+-------------------------------------------------------------------------------
+License
+    This file is part of cohesiveFoam, free software under the GNU General
+    Public License v3 or later (GPL-3.0-or-later); see COPYING.
+
+    This file is derivative work of OpenFOAM: it follows, in OpenFOAM v1912,
+        applications/solvers/multiphase/twoPhaseEulerFoam/
+        phaseCompressibleTurbulenceModels/kineticTheoryModels/
+        kineticTheoryModel/kineticTheoryModel.C
+    (Copyright (C) 2011-2016 OpenFOAM Foundation, 2019 OpenCFD Ltd.).
+
+Provenance
+    The stock KTGF (Lun et al. 1984; Gidaspow 1994; van Wachem 2000, as in
+    OpenFOAM v1912); the cohesive terms of Gu et al. (2019), J. Fluid Mech.
+    860.
 -------------------------------------------------------------------------------
     The KTGF expressions below are those of the stock v1912 kineticTheory
     model (van Wachem 2000, Lun et al. 1984, Gidaspow 1994), evaluated in the
@@ -373,7 +389,12 @@ void Foam::RASModels::cohesiveKineticTheoryModel::updateViscosities
         if (cohesionModel_->scaleBulkViscosity())
         {
             // lambda scaled by mu_s/mu_KT, the shear viscosity's growth
-            const dimensionedScalar muSmall("muSmall", muKT.dimensions(), VSMALL);
+            const dimensionedScalar muSmall
+            (
+                "muSmall",
+                muKT.dimensions(),
+                VSMALL
+            );
             lambda_ *= (muKT + muCoh)/max(muKT, muSmall);
         }
 
@@ -507,7 +528,10 @@ Foam::RASModels::cohesiveKineticTheoryModel::cohesiveKineticTheoryModel
     alphaMinFriction_("alphaMinFriction", dimless, coeffDict_),
     residualAlpha_("residualAlpha", dimless, coeffDict_),
     maxNut_("maxNut", dimViscosity, 1000, coeffDict_),
-    writeDiagnostics_(coeffDict_.getOrDefault<Switch>("writeDiagnostics", false)),
+    writeDiagnostics_
+    (
+        coeffDict_.getOrDefault<Switch>("writeDiagnostics", false)
+    ),
 
     Theta_
     (

@@ -1,5 +1,21 @@
 /*---------------------------------------------------------------------------*\
   cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+-------------------------------------------------------------------------------
+License
+    This file is part of cohesiveFoam, free software under the GNU General
+    Public License v3 or later (GPL-3.0-or-later); see COPYING.
+
+    This file is derivative work of OpenFOAM: it follows, in OpenFOAM v1912,
+        applications/solvers/multiphase/twoPhaseEulerFoam/
+        phaseCompressibleTurbulenceModels/kineticTheoryModels/
+        kineticTheoryModel/kineticTheoryModel.H
+    (Copyright (C) 2011-2016 OpenFOAM Foundation).
+
+Provenance
+    The stock KTGF (Lun et al. 1984; Gidaspow 1994; van Wachem 2000, as in
+    OpenFOAM v1912); the cohesive terms of Gu et al. (2019), J. Fluid Mech.
+    860.
 -------------------------------------------------------------------------------
 Class
     Foam::RASModels::cohesiveKineticTheoryModel
@@ -22,7 +38,7 @@ Description
     \f[
         p_s   = p_KT(eps_s, Theta) + p_coh(eps_s) + p_fric
         pPrime = dp_KT/deps_s + dp_coh/deps_s + dp_fric/deps_s  (may be < 0)
-        mu_s  = mu_KT + mu_coh + mu_fric  (limited by maxNut as in the stock model)
+        mu_s  = mu_KT + mu_coh + mu_fric  (limited by maxNut as in stock)
     \f]
     and in the granular-temperature equation (non-equilibrium) the sink
     Gamma_coh and the pressure work -p_coh tr(D) are added to the stock

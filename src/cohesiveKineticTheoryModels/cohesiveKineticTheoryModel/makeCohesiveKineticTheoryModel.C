@@ -1,5 +1,15 @@
 /*---------------------------------------------------------------------------*\
   cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+-------------------------------------------------------------------------------
+License
+    This file is part of cohesiveFoam, free software under the GNU General
+    Public License v3 or later (GPL-3.0-or-later); see COPYING.
+
+    This file is derivative work of OpenFOAM: it follows, in OpenFOAM v1912,
+        applications/solvers/multiphase/twoPhaseEulerFoam/
+        phaseCompressibleTurbulenceModels/phaseCompressibleTurbulenceModels.C
+    (Copyright (C) 2014-2016 OpenFOAM Foundation).
 -------------------------------------------------------------------------------
     Registers cohesiveKineticTheory in the RAS table of the phase-compressible
     turbulence models of twoPhaseEulerFoam (the table the stock kineticTheory

@@ -1,5 +1,10 @@
 /*---------------------------------------------------------------------------*\
   cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+-------------------------------------------------------------------------------
+License
+    This file is part of cohesiveFoam, free software under the GNU General
+    Public License v3 or later (GPL-3.0-or-later); see COPYING.
 \*---------------------------------------------------------------------------*/
 
 #include "bedStatistics.H"
@@ -261,7 +266,11 @@ void Foam::functionObjects::bedStatistics::sample()
     increments[3] = sum(emulsionV);
     increments[4] = sum(alpha*mag(tU().field())*bedV);
 
-    if (foundField<scalar>(pTensileName_) && foundField<scalar>(pCompressiveName_))
+    if
+    (
+        foundField<scalar>(pTensileName_)
+     && foundField<scalar>(pCompressiveName_)
+    )
     {
         const tmp<volScalarField::Internal> tpT
         (

@@ -1,5 +1,10 @@
 /*---------------------------------------------------------------------------*\
   cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+-------------------------------------------------------------------------------
+License
+    This file is part of cohesiveFoam, free software under the GNU General
+    Public License v3 or later (GPL-3.0-or-later); see COPYING.
 \*---------------------------------------------------------------------------*/
 
 #include "cohesivePhaseFunctionObject.H"
@@ -15,7 +20,11 @@ Foam::word Foam::functionObjects::cohesivePhaseFunctionObject::fieldName
     const word& key
 ) const
 {
-    return dict.lookupOrDefault<word>(key, IOobject::groupName(key, phaseName_));
+    return dict.lookupOrDefault<word>
+    (
+        key,
+        IOobject::groupName(key, phaseName_)
+    );
 }
 
 
@@ -365,7 +374,12 @@ Foam::functionObjects::cohesivePhaseFunctionObject::Rtau() const
     return
         tshear()/max(tyield(), tauSmall)
       + pos0(tauSmall - tyield())
-       *dimensionedScalar("large", tshear().dimensions()/tauSmall.dimensions(), GREAT);
+       *dimensionedScalar
+        (
+            "large",
+            tshear().dimensions()/tauSmall.dimensions(),
+            GREAT
+        );
 }
 
 

@@ -1,5 +1,10 @@
 /*---------------------------------------------------------------------------*\
   cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+-------------------------------------------------------------------------------
+License
+    This file is part of cohesiveFoam, free software under the GNU General
+    Public License v3 or later (GPL-3.0-or-later); see COPYING.
 \*---------------------------------------------------------------------------*/
 
 #include "fluidizationRegime.H"
@@ -82,7 +87,7 @@ Foam::functionObjects::fluidizationRegime::classify
         return regime::bubblelessExpansion;
     }
 
-    if (F > FBubbling_)
+    if (F >= FBubbling_)
     {
         return regime::bubblingClustering;
     }

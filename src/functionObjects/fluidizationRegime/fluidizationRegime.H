@@ -1,5 +1,14 @@
 /*---------------------------------------------------------------------------*\
   cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+-------------------------------------------------------------------------------
+License
+    This file is part of cohesiveFoam, free software under the GNU General
+    Public License v3 or later (GPL-3.0-or-later); see COPYING.
+
+Provenance
+    Askarishahi, Salehi & Radl (2022), Ind. Eng. Chem. Res.: the regime
+    criteria; Chan, Golub & LeVeque (1979): the pooled variance update.
 -------------------------------------------------------------------------------
 Class
     Foam::functionObjects::fluidizationRegime
@@ -48,13 +57,18 @@ Description
                             and alphaSpread <= alphaSpreadMax
                             and |alphaBed - alphaEmulsion| <= alphaDifferenceMax
                             and meanSolidsSpeed <= speedMax;
-    3. bubblingClustering   if F > FBubbling;
-    4. bubbling             otherwise (F <= FBubbling).
+    3. bubblingClustering   if F >= FBubbling;
+    4. bubbling             otherwise (F < FBubbling).
 
-    The study's criteria: F <= 0.8 bubbling (0.5..0.8 mainly bubbling),
-    F >= 0.8 but not about 1 bubbling-clustering, F about 1 with an almost
-    uniform eps_s, equal bed and emulsion eps_s and about zero mean solids
-    velocity bubble-less, tensile-dominated and not fluidized stationary.
+    Every comparison is inclusive: a value exactly at a threshold meets
+    the criterion that threshold bounds (F = FBubbling is
+    bubblingClustering, speed = speedMax is at rest).  The study gives
+    both "F <= 0.8" (bubbling) and "F >= 0.8" (bubbling-clustering); the
+    inclusive lower bound makes FBubbling read like FBubbleless and
+    tensileFractionStationary.  This rule is the project's one regime
+    classifier: cohesivefoam reads regime.dat and, for a case without
+    it, applies the same rule (python/cohesivefoam/regimes.py, the same
+    entry names); docs/reference-case.md gives the study's criteria.
 
     Restart: all running sums in the function-object state.
 

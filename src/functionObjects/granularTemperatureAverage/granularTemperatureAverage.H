@@ -1,5 +1,14 @@
 /*---------------------------------------------------------------------------*\
   cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+-------------------------------------------------------------------------------
+License
+    This file is part of cohesiveFoam, free software under the GNU General
+    Public License v3 or later (GPL-3.0-or-later); see COPYING.
+
+Provenance
+    Askarishahi, Salehi & Radl (2022), Ind. Eng. Chem. Res.: the
+    micromixing measure.
 -------------------------------------------------------------------------------
 Class
     Foam::functionObjects::granularTemperatureAverage
@@ -24,8 +33,8 @@ Description
     written with the running mean to Theta.dat
     (\c # time Theta_instant Theta_mean Theta_stdErr nBatches batchSize
     windowStart: the batch-means standard error of the mean, see batchMeans,
-    NaN until two batches are closed, and the time of the first sample).  All cells count (the eps_s
-    weight makes the freeboard negligible).
+    NaN until two batches are closed, and the time of the first sample).
+    All cells count (the eps_s weight makes the freeboard negligible).
 
     Restart: both running sums and the sample count are kept in the
     function-object state.

@@ -1,14 +1,14 @@
 /*---------------------------------------------------------------------------*\
-  =========                 |
-  \\      /  F ield         | cohesiveFoam: cohesive-powder fluidization
-   \\    /   O peration     |
-    \\  /    A nd           |
-     \\/     M anipulation  |
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
 -------------------------------------------------------------------------------
 License
-    This file is part of cohesiveFoam, an extension of OpenFOAM.
-    Distributed under the GNU General Public License v3 or later.
+    This file is part of cohesiveFoam, free software under the GNU General
+    Public License v3 or later (GPL-3.0-or-later); see COPYING.
 
+Provenance
+    Sweby (1984), SIAM J. Numer. Anal. 21: the TVD gradient ratio r.
+-------------------------------------------------------------------------------
 Class
     Foam::flatConsistent
 
@@ -46,8 +46,9 @@ Description
         |phi_N - phi_P| <= flatTol*max(|phi_P|, |phi_N|),   flatTol = 1e-10,
 
     counts as flat and gives r = 1, the smooth-field value (central weight
-    for every TVD limiter).  Elsewhere r is the base class's.  The interpolated face
-    value is unaffected (on a flat face every weight gives the same value);
+    for every TVD limiter).  Elsewhere r is the base class's.  The
+    interpolated face value is unaffected (on a flat face every weight gives
+    the same value);
     only the implicit weights of flat faces change, and they become
     independent of round-off.
 

@@ -1,5 +1,17 @@
 /*---------------------------------------------------------------------------*\
   cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+-------------------------------------------------------------------------------
+License
+    This file is part of cohesiveFoam, free software under the GNU General
+    Public License v3 or later (GPL-3.0-or-later); see COPYING.
+
+Provenance
+    Gu, Ozel, Kolehmainen & Sundaresan (2019), J. Fluid Mech. 860, 318-349:
+    the cohesive closures, in the form restated by a public OpenFOAM
+    kinetic-theory code with a "Gu" cohesion model; Askarishahi, Salehi &
+    Radl (2022), Ind. Eng. Chem. Res.: their use for Geldart A/C powders
+    (capped jamming limit).
 \*---------------------------------------------------------------------------*/
 
 #include "GuCohesion.H"

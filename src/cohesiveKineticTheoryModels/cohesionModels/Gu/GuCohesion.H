@@ -1,5 +1,17 @@
 /*---------------------------------------------------------------------------*\
   cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+-------------------------------------------------------------------------------
+License
+    This file is part of cohesiveFoam, free software under the GNU General
+    Public License v3 or later (GPL-3.0-or-later); see COPYING.
+
+Provenance
+    Gu, Ozel, Kolehmainen & Sundaresan (2019), J. Fluid Mech. 860, 318-349:
+    the cohesive closures, in the form restated by a public OpenFOAM
+    kinetic-theory code with a "Gu" cohesion model; Askarishahi, Salehi &
+    Radl (2022), Ind. Eng. Chem. Res.: their use for Geldart A/C powders
+    (capped jamming limit).
 -------------------------------------------------------------------------------
 Class
     Foam::kineticTheoryModels::cohesionModels::Gu
@@ -34,7 +46,8 @@ Description
     Cohesive pressure, tensile plus force-chain parts:
     \f[
         p_coh = - alpha_1 sigma_c eps_s^2
-                + alpha_2 sigma_c (eps_s - eps_a)_+^2 / max(eps_c - eps_s, delta)
+                + alpha_2 sigma_c (eps_s - eps_a)_+^2
+                  / max(eps_c - eps_s, delta)
     \f]
     jammingLimit capped (the study's choice): p_coh = 0 for eps_s >= eps_c;
     unlimited: the formula is kept beyond eps_c with the bounded denominator.
@@ -56,7 +69,7 @@ Description
     What is published and what is ours: the structure of every closure
     follows Gu et al. (2019) as restated by a public OpenFOAM kinetic-theory
     code with a "Gu" cohesion model (the paper itself was not consulted,
-    see shared/spec/cohesive-rheology.md); the f_phi polynomial, the
+    see docs/model.md); the f_phi polynomial, the
     prefactor names and defaults are those of that restatement.  Project
     choices: the bounds delta and gammaDot_small, the derivative at the
     bound, W(x)/x at x = 0 and infinity, the implicit linearisation of
@@ -75,7 +88,8 @@ Usage
             alphaCoh3       1;        // dissipation prefactor (>= 0)
             aW              1;        // agitation prefactor (> 0)
             alphaA          0.5;      // force-chain onset eps_a
-            alphaC          0.6;      // jamming eps_c (eps_a < eps_c <= alphaMax)
+            alphaC          0.6;      // jamming eps_c
+                                      // (eps_a < eps_c <= alphaMax)
             delta           1e-6;     // lower bound of eps_c - eps_s (> 0)
             gammaDotSmall   1e-6;     // lower bound of gammaDot [1/s] (> 0)
             fPhiCoeffs      (5e-4 4.8e-3 -2.15e-2 2.49e-2);

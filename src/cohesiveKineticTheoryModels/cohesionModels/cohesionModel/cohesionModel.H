@@ -1,5 +1,13 @@
 /*---------------------------------------------------------------------------*\
   cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+-------------------------------------------------------------------------------
+License
+    This file is part of cohesiveFoam, free software under the GNU General
+    Public License v3 or later (GPL-3.0-or-later); see COPYING.
+
+Provenance
+    Gu et al. (2019), J. Fluid Mech. 860: the set of cohesive closures.
 -------------------------------------------------------------------------------
 Class
     Foam::kineticTheoryModels::cohesionModel
@@ -27,7 +35,7 @@ Description
     Dictionary (inside kineticTheoryCoeffs):
     \verbatim
         cohesionModel   Gu;        // none | Gu (required)
-        GuCoeffs { ... }           // see Foam::kineticTheoryModels::cohesionModels::Gu
+        GuCoeffs { ... }           // see cohesionModels::Gu
     \endverbatim
 
 SourceFiles

@@ -1,14 +1,22 @@
 /*---------------------------------------------------------------------------*\
-  =========                 |
-  \\      /  F ield         | cohesiveFoam: cohesive-powder fluidization
-   \\    /   O peration     |
-    \\  /    A nd           |
-     \\/     M anipulation  |
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
 -------------------------------------------------------------------------------
 License
-    This file is part of cohesiveFoam, an extension of OpenFOAM.
-    Distributed under the GNU General Public License v3 or later.
+    This file is part of cohesiveFoam, free software under the GNU General
+    Public License v3 or later (GPL-3.0-or-later); see COPYING.
 
+    This file is derivative work of OpenFOAM: it follows, in OpenFOAM v1912,
+        applications/solvers/multiphase/twoPhaseEulerFoam/
+        phaseCompressibleTurbulenceModels/kineticTheoryModels/
+        derivedFvPatchFields/JohnsonJacksonParticleSlip/
+        JohnsonJacksonParticleSlipFvPatchVectorField.H
+    (Copyright (C) 2014-2015 OpenFOAM Foundation).
+
+Provenance
+    Johnson & Jackson (1987), J. Fluid Mech. 176: the partial-slip wall
+    condition.
+-------------------------------------------------------------------------------
 Class
     Foam::JohnsonJacksonParticleSlipZeroRefFvPatchVectorField
 
