@@ -1,11 +1,8 @@
 /*---------------------------------------------------------------------------*\
   cohesiveFoam: cohesive powder fluidization with the two-fluid model
   Copyright (C) 2026 cohesiveFoam contributors
+  License GPL-3.0-or-later: GNU General Public License v3 or later (COPYING)
 -------------------------------------------------------------------------------
-License
-    This file is part of cohesiveFoam, free software under the GNU General
-    Public License v3 or later (GPL-3.0-or-later); see COPYING.
-
 Provenance
     Winitzki (2003), LNCS 2667: the closed form; Fritsch, Shafer & Crowley
     (1973), CACM 16: the iteration; Corless et al. (1996), Adv. Comput.

@@ -1,11 +1,8 @@
 /*---------------------------------------------------------------------------*\
   cohesiveFoam: cohesive powder fluidization with the two-fluid model
   Copyright (C) 2026 cohesiveFoam contributors
+  License GPL-3.0-or-later: GNU General Public License v3 or later (COPYING)
 -------------------------------------------------------------------------------
-License
-    This file is part of cohesiveFoam, free software under the GNU General
-    Public License v3 or later (GPL-3.0-or-later); see COPYING.
-
 Provenance
     Askarishahi, Salehi & Radl (2022), Ind. Eng. Chem. Res.: the
     macromixing measure; West (1979): the weighted variance update.
