@@ -104,7 +104,7 @@ def evaluate(
     return {name: rows[:, i] for i, name in enumerate(COLUMNS)}
 
 
-# -- Independent restatement of the spec ------------------------------------
+# -- Independent restatement of docs/model.md --------------------------------
 
 
 def sigma_c(n_bo: float) -> float:
