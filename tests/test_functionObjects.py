@@ -385,8 +385,12 @@ def test_regime_thresholds_are_inclusive(
     header, rows = read_dat(out(case, "fluidizationRegime", "regime.dat"))
     row = dict(zip(header, rows[-1], strict=True))
     assert row["regime"] == expected, row
-    assert float(row["F_Rtau_lt_1"]) == below / NCELLS
-    assert float(row["tensileCellFraction"]) == tensile / NCELLS
+    # the written fractions: counts over NCELLS (4800/6000 is 0.8 to the
+    # last bit, as in the object's own division), printed to 12 digits
+    assert float(row["F_Rtau_lt_1"]) == pytest.approx(below / NCELLS, rel=1e-11)
+    assert float(row["tensileCellFraction"]) == pytest.approx(
+        tensile / NCELLS, rel=1e-11
+    )
     names = ("alphaBed", "alphaEmulsion", "alphaSpread", "meanSolidsSpeed")
     evidence = Evidence(
         F_Rtau_lt_1=below / NCELLS,
