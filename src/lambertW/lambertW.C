@@ -1,5 +1,12 @@
 /*---------------------------------------------------------------------------*\
   cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+  License GPL-3.0-or-later: GNU General Public License v3 or later (COPYING)
+-------------------------------------------------------------------------------
+Provenance
+    Winitzki (2003), LNCS 2667: the closed form; Fritsch, Shafer & Crowley
+    (1973), CACM 16: the iteration; Corless et al. (1996), Adv. Comput.
+    Math. 5: the series.
 \*---------------------------------------------------------------------------*/
 
 #include "lambertW.H"

@@ -1,3 +1,9 @@
+/*---------------------------------------------------------------------------*\
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+  License GPL-3.0-or-later: GNU General Public License v3 or later (COPYING)
+\*---------------------------------------------------------------------------*/
+
 // The time controls of system/controlDict in their valid ranges, checked
 // before the first time step and whenever controlDict is re-read: a zero
 // or negative value would stall the run, run it backwards or end in a

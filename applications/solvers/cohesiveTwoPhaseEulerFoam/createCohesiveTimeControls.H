@@ -1,5 +1,11 @@
-// Time-step controls of cohesiveTwoPhaseEulerFoam: the stock ones (adjustTimeStep,
-// maxCo, maxDeltaT) plus maxAlphaCo and maxTensionCo
+/*---------------------------------------------------------------------------*\
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+  License GPL-3.0-or-later: GNU General Public License v3 or later (COPYING)
+\*---------------------------------------------------------------------------*/
+
+// Time-step controls of cohesiveTwoPhaseEulerFoam: the stock ones
+// (adjustTimeStep, maxCo, maxDeltaT) plus maxAlphaCo and maxTensionCo
 #include "createTimeControls.H"
 
 scalar maxAlphaCo(GREAT);

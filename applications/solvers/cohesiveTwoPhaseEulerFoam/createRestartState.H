@@ -1,3 +1,9 @@
+/*---------------------------------------------------------------------------*\
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+  License GPL-3.0-or-later: GNU General Public License v3 or later (COPYING)
+\*---------------------------------------------------------------------------*/
+
 // The implicit phase-pressure diffusivity pPrimeByA of the alpha equation is
 // carried from one time step to the next (it is built in pEqn and used by
 // the next fluid.solve()); it is written with the fields and read back so
@@ -24,7 +30,8 @@ if (implicitPhasePressure)
     {
         Info<< "Reading pPrimeByA for the implicit phase pressure" << nl
             << endl;
-        fluid.pPrimeByA() = tmp<surfaceScalarField>(new surfaceScalarField(pPrimeByA));
+        fluid.pPrimeByA() =
+            tmp<surfaceScalarField>(new surfaceScalarField(pPrimeByA));
     }
 }
 

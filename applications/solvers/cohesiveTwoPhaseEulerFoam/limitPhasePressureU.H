@@ -1,3 +1,9 @@
+/*---------------------------------------------------------------------------*\
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+  License GPL-3.0-or-later: GNU General Public License v3 or later (COPYING)
+\*---------------------------------------------------------------------------*/
+
 // Keep only the non-negative part of pPrime in the implicit phase-pressure
 // operator (pU variant: cell-based rAU1, rAU2 of pU/pEqn.H).
 //

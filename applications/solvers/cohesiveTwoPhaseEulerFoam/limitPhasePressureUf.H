@@ -1,3 +1,9 @@
+/*---------------------------------------------------------------------------*\
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+  License GPL-3.0-or-later: GNU General Public License v3 or later (COPYING)
+\*---------------------------------------------------------------------------*/
+
 // Keep only the non-negative part of pPrime in the implicit phase-pressure
 // operator (pUf variant: face-based rAUf1, rAUf2 of pUf/pEqn.H).
 //

@@ -1,3 +1,9 @@
+/*---------------------------------------------------------------------------*\
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+  License GPL-3.0-or-later: GNU General Public License v3 or later (COPYING)
+\*---------------------------------------------------------------------------*/
+
 #include "readTimeControls.H"
 
 // Phase-fraction Courant number limit: off unless given, so that a stock

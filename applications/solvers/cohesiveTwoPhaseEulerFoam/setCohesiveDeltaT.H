@@ -1,3 +1,14 @@
+/*---------------------------------------------------------------------------*\
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+  License GPL-3.0-or-later: GNU General Public License v3 or later (COPYING)
+-------------------------------------------------------------------------------
+Derivative work
+    This file is derivative work of OpenFOAM: it follows, in OpenFOAM v1912,
+        src/finiteVolume/cfdTools/general/include/setDeltaT.H
+    (Copyright (C) 2011 OpenFOAM Foundation).
+\*---------------------------------------------------------------------------*/
+
 // Adjust the time step to the smallest of the Courant-number limits and
 // log which criterion set it.  CoNum is the stock mixture/relative-velocity
 // Courant number from CourantNos.H.

@@ -1,6 +1,9 @@
-// cohesiveFoam: cohesive powder fluidization with the two-fluid model
-// Copyright (C) 2026 cohesiveFoam authors; licence GPL-3.0-or-later
-//
+/*---------------------------------------------------------------------------*\
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+  License GPL-3.0-or-later: GNU General Public License v3 or later (COPYING)
+\*---------------------------------------------------------------------------*/
+
 // The energy equations of the PIMPLE loop, or for an isothermal bed
 // (PIMPLE { solveEnergy no; }, createIsothermalState.H) only the densities
 // at the fixed temperature from the current p, where the energy path has

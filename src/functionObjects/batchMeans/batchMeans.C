@@ -1,7 +1,11 @@
 /*---------------------------------------------------------------------------*\
   cohesiveFoam: cohesive powder fluidization with the two-fluid model
-  Copyright (C) 2026 cohesiveFoam authors
-  License: GNU General Public License v3 or later (see COPYING)
+  Copyright (C) 2026 cohesiveFoam contributors
+  License GPL-3.0-or-later: GNU General Public License v3 or later (COPYING)
+-------------------------------------------------------------------------------
+Provenance
+    Schmeiser (1982), Fishman (1996): batch means; Cochran (1977): the
+    ratio estimator's error.
 \*---------------------------------------------------------------------------*/
 
 #include "batchMeans.H"

@@ -1,5 +1,7 @@
 /*---------------------------------------------------------------------------*\
   cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+  License GPL-3.0-or-later: GNU General Public License v3 or later (COPYING)
 \*---------------------------------------------------------------------------*/
 
 #include "cohesivePhaseFunctionObject.H"
@@ -15,7 +17,11 @@ Foam::word Foam::functionObjects::cohesivePhaseFunctionObject::fieldName
     const word& key
 ) const
 {
-    return dict.lookupOrDefault<word>(key, IOobject::groupName(key, phaseName_));
+    return dict.lookupOrDefault<word>
+    (
+        key,
+        IOobject::groupName(key, phaseName_)
+    );
 }
 
 
@@ -315,7 +321,12 @@ Foam::functionObjects::cohesivePhaseFunctionObject::Rtau() const
     return
         tshear()/max(tyield(), tauSmall)
       + pos0(tauSmall - tyield())
-       *dimensionedScalar("large", tshear().dimensions()/tauSmall.dimensions(), GREAT);
+       *dimensionedScalar
+        (
+            "large",
+            tshear().dimensions()/tauSmall.dimensions(),
+            GREAT
+        );
 }
 
 

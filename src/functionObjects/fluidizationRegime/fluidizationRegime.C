@@ -1,5 +1,7 @@
 /*---------------------------------------------------------------------------*\
   cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+  License GPL-3.0-or-later: GNU General Public License v3 or later (COPYING)
 \*---------------------------------------------------------------------------*/
 
 #include "fluidizationRegime.H"
@@ -83,7 +85,7 @@ Foam::functionObjects::fluidizationRegime::classify
         return regime::bubblelessExpansion;
     }
 
-    if (F > FBubbling_)
+    if (F >= FBubbling_)
     {
         return regime::bubblingClustering;
     }

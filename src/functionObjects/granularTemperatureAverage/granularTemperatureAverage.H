@@ -1,5 +1,11 @@
 /*---------------------------------------------------------------------------*\
   cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+  License GPL-3.0-or-later: GNU General Public License v3 or later (COPYING)
+-------------------------------------------------------------------------------
+Provenance
+    Askarishahi, Salehi & Radl (2022), Ind. Eng. Chem. Res.: the
+    micromixing measure.
 -------------------------------------------------------------------------------
 Class
     Foam::functionObjects::granularTemperatureAverage
@@ -26,8 +32,8 @@ Description
     windowStart Theta_drift: the batch-means standard error of the mean,
     see batchMeans, NaN until two batches are closed, the time of the
     first sample, and the window's drift in standard errors, NaN until 8
-    batches).  All cells count (the eps_s
-    weight makes the freeboard negligible).
+    batches).  All cells count (the eps_s weight makes the freeboard
+    negligible).
 
     Restart: both running sums and the sample count are kept in the
     function-object state.

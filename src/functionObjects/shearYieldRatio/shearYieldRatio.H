@@ -1,5 +1,11 @@
 /*---------------------------------------------------------------------------*\
   cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+  License GPL-3.0-or-later: GNU General Public License v3 or later (COPYING)
+-------------------------------------------------------------------------------
+Provenance
+    Askarishahi, Salehi & Radl (2022), Ind. Eng. Chem. Res.: the
+    distribution of R_tau.
 -------------------------------------------------------------------------------
 Class
     Foam::functionObjects::shearYieldRatio

@@ -1,5 +1,7 @@
 /*---------------------------------------------------------------------------*\
-  cohesiveFoam test fixture: a user library built outside the repository
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+  License GPL-3.0-or-later: GNU General Public License v3 or later (COPYING)
 -------------------------------------------------------------------------------
 Description
     A radial distribution model g0 = 1 + alpha/(alphaMax - alpha) (a valid,
