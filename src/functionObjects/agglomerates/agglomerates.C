@@ -1,0 +1,1012 @@
+/*---------------------------------------------------------------------------*\
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+\*---------------------------------------------------------------------------*/
+
+#include "agglomerates.H"
+#include "addToRunTimeSelectionTable.H"
+#include "globalIndex.H"
+#include "syncTools.H"
+#include "wallPolyPatch.H"
+#include "IOdictionary.H"
+#include "mathematicalConstants.H"
+
+#include <algorithm>
+#include <limits>
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(agglomerates, 0);
+    addToRunTimeSelectionTable(functionObject, agglomerates, dictionary);
+}
+}
+
+
+const Foam::Enum<Foam::functionObjects::agglomerates::criterion>
+Foam::functionObjects::agglomerates::criterionNames
+({
+    { criterion::tensile, "tensile" },
+    { criterion::Rtau, "Rtau" },
+});
+
+
+const Foam::Enum<Foam::functionObjects::agglomerates::location>
+Foam::functionObjects::agglomerates::locationNames
+({
+    { location::wall, "wall" },
+    { location::surface, "surface" },
+    { location::bubbleCap, "bubbleCap" },
+    { location::emulsion, "emulsion" },
+});
+
+
+namespace
+{
+
+// Per-region record gathered from the processors: global label, V, V_s,
+// V*C (3), wall, cap, highest h, lowest-cell key (h, x, y, z)
+const Foam::label nRecord = 13;
+
+// Overlaps within this relative difference are ties (the sums of a region
+// over processors come in another order than in serial)
+const Foam::scalar tieTol = 1e-9;
+
+bool keyLess(const Foam::scalar* a, const Foam::scalar* b)
+{
+    for (Foam::label i = 0; i < 4; ++i)
+    {
+        if (a[i] < b[i]) return true;
+        if (a[i] > b[i]) return false;
+    }
+    return false;
+}
+
+bool clearlyGreater(const Foam::scalar a, const Foam::scalar b)
+{
+    return a > b + tieTol*Foam::max(Foam::mag(a), Foam::mag(b));
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::scalar Foam::functionObjects::agglomerates::readDp
+(
+    const dictionary& dict
+) const
+{
+    if (dict.found("dp"))
+    {
+        return readScalarInRange(dict, "dp", 0, VSMALL, GREAT);
+    }
+
+    IOobject io
+    (
+        "phaseProperties",
+        time().constant(),
+        mesh_,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+
+    if (io.typeHeaderOk<IOdictionary>(true))
+    {
+        const IOdictionary props(io);
+        const dictionary* phaseDict = props.findDict(phaseName_);
+        if
+        (
+            phaseDict
+         && phaseDict->lookupOrDefault<word>("diameterModel", "") == "constant"
+        )
+        {
+            const dictionary& coeffs = phaseDict->subDict("constantCoeffs");
+            const scalar d = coeffs.lookupOrDefault<scalar>("d", -1);
+            if (d > 0)
+            {
+                return d;
+            }
+        }
+    }
+
+    FatalIOErrorInFunction(dict)
+        << "Entry dp of " << type() << " '" << name() << "' is missing and"
+        << " constant/phaseProperties gives no constant diameter d > 0 of"
+        << " phase " << phaseName_ << ": give dp (particle diameter [m],"
+        << " valid range (0, " << GREAT << "])"
+        << exit(FatalIOError);
+
+    return 0;
+}
+
+
+Foam::scalarList Foam::functionObjects::agglomerates::sizeEdges() const
+{
+    scalarList edges(nSizeBins_ + 2);
+    const scalar ratio = pow(sizeMax_/sizeMin_, 1.0/nSizeBins_);
+    edges[0] = sizeMin_;
+    for (label k = 1; k <= nSizeBins_; ++k)
+    {
+        edges[k] = edges[k - 1]*ratio;
+    }
+    edges[nSizeBins_] = sizeMax_;
+    edges[nSizeBins_ + 1] = std::numeric_limits<scalar>::infinity();
+    return edges;
+}
+
+
+Foam::boolList Foam::functionObjects::agglomerates::candidates
+(
+    const scalarField& alpha
+) const
+{
+    scalarField crit;
+
+    if (criterion_ == criterion::tensile)
+    {
+        const tmp<volScalarField::Internal> tpT
+        (
+            getField<scalar>(pTensileName_, "pTensile")
+        );
+        const tmp<volScalarField::Internal> tpC
+        (
+            getField<scalar>(pCompressiveName_, "pCompressive")
+        );
+        crit = tpT().field() + tpC().field();
+    }
+    else
+    {
+        crit = Rtau()().field() - 1;
+    }
+
+    boolList mask(alpha.size());
+    forAll(mask, celli)
+    {
+        mask[celli] = alpha[celli] >= alphaMin_ && crit[celli] < 0;
+    }
+    return mask;
+}
+
+
+Foam::labelList Foam::functionObjects::agglomerates::regionLabels
+(
+    const boolList& mask
+) const
+{
+    const label nCells = mesh_.nCells();
+    const labelUList& own = mesh_.owner();
+    const labelUList& nei = mesh_.neighbour();
+
+    // Union-find over the internal faces, the root the smallest cell
+    labelList parent(identity(nCells));
+    const auto find = [&parent](label c)
+    {
+        while (parent[c] != c)
+        {
+            parent[c] = parent[parent[c]];
+            c = parent[c];
+        }
+        return c;
+    };
+
+    forAll(nei, facei)
+    {
+        if (mask[own[facei]] && mask[nei[facei]])
+        {
+            const label a = find(own[facei]);
+            const label b = find(nei[facei]);
+            if (a != b)
+            {
+                parent[max(a, b)] = min(a, b);
+            }
+        }
+    }
+
+    // The smallest global cell number of each local piece, at its root
+    const globalIndex cellNumbers(nCells);
+    labelList rootLabel(nCells, labelMax);
+    forAll(mask, celli)
+    {
+        if (mask[celli])
+        {
+            const label r = find(celli);
+            rootLabel[r] = min(rootLabel[r], cellNumbers.toGlobal(celli));
+        }
+    }
+
+    labelList cellLabel(nCells, -1);
+    const auto update = [&]()
+    {
+        forAll(mask, celli)
+        {
+            if (mask[celli])
+            {
+                cellLabel[celli] = rootLabel[find(celli)];
+            }
+        }
+    };
+    update();
+
+    // Min-label propagation over the coupled faces until nothing changes:
+    // each pass carries the labels one processor further
+    const polyBoundaryMesh& patches = mesh_.boundaryMesh();
+    bool changed = true;
+    while (changed)
+    {
+        labelList nbrLabel;
+        syncTools::swapBoundaryCellList(mesh_, cellLabel, nbrLabel);
+
+        changed = false;
+        for (const polyPatch& pp : patches)
+        {
+            if (!pp.coupled())
+            {
+                continue;
+            }
+            const labelUList& faceCells = pp.faceCells();
+            forAll(faceCells, i)
+            {
+                const label celli = faceCells[i];
+                const label nbr = nbrLabel[pp.start() - nei.size() + i];
+                if (cellLabel[celli] >= 0 && nbr >= 0)
+                {
+                    const label r = find(celli);
+                    if (nbr < rootLabel[r])
+                    {
+                        rootLabel[r] = nbr;
+                        changed = true;
+                    }
+                }
+            }
+        }
+        update();
+        reduce(changed, orOp<bool>());
+    }
+
+    return cellLabel;
+}
+
+
+Foam::scalar Foam::functionObjects::agglomerates::equivalentDiameter
+(
+    const scalar V
+) const
+{
+    if (mesh_.nSolutionD() == 2)
+    {
+        // One cell thick: the circle of the region's area in the plane
+        const Vector<label>& dirs = mesh_.geometricD();
+        const vector span(mesh_.bounds().span());
+        scalar thickness = 0;
+        for (direction d = 0; d < vector::nComponents; ++d)
+        {
+            if (dirs[d] < 0)
+            {
+                thickness = span[d];
+            }
+        }
+        if (thickness > VSMALL)
+        {
+            return sqrt(4*V/(constant::mathematical::pi*thickness));
+        }
+    }
+
+    return cbrt(6*V/constant::mathematical::pi);
+}
+
+
+Foam::scalar Foam::functionObjects::agglomerates::surfaceHeight
+(
+    const scalarField& alpha,
+    const vector& up
+) const
+{
+    const label nBins = 1000;
+    const pointField corners(mesh_.bounds().points());
+    const scalarField hCorners(corners & up);
+    const scalar hMin = min(hCorners);
+    const scalar hMax = max(hCorners);
+    const scalar dh = (hMax - hMin)/nBins;
+
+    scalarList solids(nBins, Zero);
+    const scalarField h(mesh_.C().primitiveField() & up);
+    const scalarField& V = mesh_.V();
+    forAll(h, celli)
+    {
+        const label bini =
+            max(0, min(label((h[celli] - hMin)/dh), nBins - 1));
+        solids[bini] += alpha[celli]*V[celli];
+    }
+    reduceList(solids);
+
+    const scalar target = surfaceQuantile_*sum(solids);
+    scalar cumulative = 0;
+    forAll(solids, bini)
+    {
+        if (solids[bini] > 0 && cumulative + solids[bini] >= target)
+        {
+            const scalar f = (target - cumulative)/solids[bini];
+            return hMin + (bini + f)*dh;
+        }
+        cumulative += solids[bini];
+    }
+    return hMax;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::functionObjects::agglomerates::agglomerates
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    cohesivePhaseFunctionObject(name, runTime, dict),
+    criterion_(criterion::tensile),
+    alphaMin_(0.3),
+    bubbleAlpha_(0.2),
+    surfaceQuantile_(0.95),
+    dp_(1),
+    nSizeBins_(40),
+    sizeMin_(1),
+    sizeMax_(1000),
+    writeField_(false),
+    nextId_(1),
+    nEnded_(0),
+    sumLifetime_(0)
+{
+    read(dict);
+
+    trackIDPtr_.reset(newStateField<scalar>("trackID", dimless).ptr());
+
+    if (restartAllowed() && foundProperty("nextId"))
+    {
+        const scalarList counts(getProperty<scalarList>("sizeCounts"));
+        if (counts.size() != sizeCounts_.size())
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry nSizeBins = " << nSizeBins_ << " of " << type()
+                << " '" << this->name() << "' differs from the "
+                << counts.size() - 2 << " bins of the stored state: keep it"
+                << " or set restartOnRestart true"
+                << exit(FatalIOError);
+        }
+        sizeCounts_ = counts;
+        nextId_ = getProperty<label>("nextId");
+        nSamples_ = getProperty<scalar>("nSamples");
+        liveIds_ = getProperty<labelList>("liveIds");
+        liveBorn_ = getProperty<scalarList>("liveBorn");
+        liveLastSeen_ = getProperty<scalarList>("liveLastSeen");
+        liveSamples_ = getProperty<scalarList>("liveSamples");
+        liveMaxD_ = getProperty<scalarList>("liveMaxD");
+        nEnded_ = getProperty<scalar>("nEnded");
+        sumLifetime_ = getProperty<scalar>("sumLifetime");
+
+        Info<< "    " << this->name() << ": restarting with "
+            << nSamples_ << " samples, " << liveIds_.size()
+            << " live agglomerates" << endl;
+    }
+    else if (stateRequired())
+    {
+        missingState
+        (
+            "entry nextId of uniform/functionObjects/functionObjectProperties"
+        );
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * //
+
+bool Foam::functionObjects::agglomerates::read(const dictionary& dict)
+{
+    cohesivePhaseFunctionObject::read(dict);
+
+    checkKnownEntries
+    (
+        dict,
+        wordList
+        ({
+            "criterion", "pTensile", "pCompressive", "Rtau", "tauShear",
+            "tauYield", "alphaMin", "bubbleAlpha", "surfaceQuantile", "dp",
+            "nSizeBins", "sizeMin", "sizeMax", "writeField"
+        })
+    );
+
+    const word criterionName
+    (
+        dict.lookupOrDefault<word>("criterion", "tensile")
+    );
+    if (!criterionNames.found(criterionName))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry criterion = " << criterionName << " of " << type()
+            << " '" << name() << "' is not a criterion: valid are "
+            << criterionNames.sortedToc()
+            << exit(FatalIOError);
+    }
+    criterion_ = criterionNames[criterionName];
+    pTensileName_ = fieldName(dict, "pTensile");
+    pCompressiveName_ = fieldName(dict, "pCompressive");
+    readRtauEntries(dict);
+
+    alphaMin_ = readScalarInRange(dict, "alphaMin", 0.3, SMALL, 1);
+    bubbleAlpha_ = readScalarInRange(dict, "bubbleAlpha", 0.2, 0, alphaMin_);
+    surfaceQuantile_ =
+        readScalarInRange(dict, "surfaceQuantile", 0.95, SMALL, 1);
+    nSizeBins_ = readLabelInRange(dict, "nSizeBins", 40, 1, 10000);
+    sizeMin_ = readScalarInRange(dict, "sizeMin", 1, SMALL, GREAT);
+    sizeMax_ =
+        readScalarInRange(dict, "sizeMax", 1000, sizeMin_*(1 + SMALL), GREAT);
+    writeField_ = dict.lookupOrDefault<bool>("writeField", false);
+    dp_ = readDp(dict);
+
+    if (sizeCounts_.size() != nSizeBins_ + 2)
+    {
+        sizeCounts_.setSize(nSizeBins_ + 2);
+        sizeCounts_ = 0;
+    }
+
+    return true;
+}
+
+
+void Foam::functionObjects::agglomerates::sample()
+{
+    const tmp<volScalarField::Internal> talpha
+    (
+        getField<scalar>(alphaName_, "phase")
+    );
+    const scalarField& alpha = talpha();
+    const scalarField& V = mesh_.V();
+    const vectorField& C = mesh_.C().primitiveField();
+    const vector up(upDirection());
+    const scalar t = time().value();
+    const label nCells = mesh_.nCells();
+
+    const boolList mask(candidates(alpha));
+    const labelList region(regionLabels(mask));
+
+    // Cells on a wall, cells with a dilute face neighbour below
+    boolList wallCell(nCells, false);
+    boolList capCell(nCells, false);
+    const auto below = [&up](const vector& d)
+    {
+        return (d & up) < -0.5*mag(d);
+    };
+    {
+        const labelUList& own = mesh_.owner();
+        const labelUList& nei = mesh_.neighbour();
+        forAll(nei, facei)
+        {
+            const label o = own[facei];
+            const label n = nei[facei];
+            const vector d(C[n] - C[o]);
+            if (mask[o] && alpha[n] < bubbleAlpha_ && below(d))
+            {
+                capCell[o] = true;
+            }
+            if (mask[n] && alpha[o] < bubbleAlpha_ && below(-d))
+            {
+                capCell[n] = true;
+            }
+        }
+
+        scalarList nbrAlpha;
+        syncTools::swapBoundaryCellList(mesh_, alpha, nbrAlpha);
+        pointField nbrC;
+        syncTools::swapBoundaryCellPositions(mesh_, C, nbrC);
+
+        for (const polyPatch& pp : mesh_.boundaryMesh())
+        {
+            const labelUList& faceCells = pp.faceCells();
+            const bool wall = isA<wallPolyPatch>(pp);
+            forAll(faceCells, i)
+            {
+                const label celli = faceCells[i];
+                const label bFacei = pp.start() - nei.size() + i;
+                if (!mask[celli])
+                {
+                    continue;
+                }
+                if (wall)
+                {
+                    wallCell[celli] = true;
+                }
+                else if
+                (
+                    pp.coupled()
+                 && nbrAlpha[bFacei] < bubbleAlpha_
+                 && below(nbrC[bFacei] - C[celli])
+                )
+                {
+                    capCell[celli] = true;
+                }
+            }
+        }
+    }
+
+    // This processor's part of each region, and its overlaps with the
+    // identities of the previous sample
+    const scalarField& prevId = trackIDPtr_->primitiveField();
+    const scalar tol = 1e-6*mag(mesh_.bounds().span());
+    const auto rounded = [tol](const scalar x)
+    {
+        return std::round(x/tol);
+    };
+
+    Map<label> localIndex;
+    DynamicList<scalar> records;
+    List<Map<scalar>> overlaps;
+    forAll(region, celli)
+    {
+        if (region[celli] < 0)
+        {
+            continue;
+        }
+        label k = localIndex.lookup(region[celli], -1);
+        if (k < 0)
+        {
+            k = localIndex.size();
+            localIndex.insert(region[celli], k);
+            overlaps.append(Map<scalar>());
+            records.append(scalar(region[celli]));
+            for (label i = 1; i < 8; ++i)
+            {
+                records.append(0);
+            }
+            records.append(-GREAT);
+            for (label i = 0; i < 4; ++i)
+            {
+                records.append(GREAT);
+            }
+        }
+        scalar* r = &records[k*nRecord];
+        const scalar h = C[celli] & up;
+        r[1] += V[celli];
+        r[2] += alpha[celli]*V[celli];
+        for (direction d = 0; d < 3; ++d)
+        {
+            r[3 + d] += V[celli]*C[celli][d];
+        }
+        r[6] = max(r[6], scalar(wallCell[celli]));
+        r[7] = max(r[7], scalar(capCell[celli]));
+        r[8] = max(r[8], h);
+        const scalar key[4] =
+        {
+            rounded(h),
+            rounded(C[celli].x()),
+            rounded(C[celli].y()),
+            rounded(C[celli].z())
+        };
+        if (keyLess(key, r + 9))
+        {
+            std::copy(key, key + 4, r + 9);
+        }
+
+        const label j = label(prevId[celli] + 0.5);
+        if (j > 0)
+        {
+            overlaps[k](j, 0) += V[celli];
+        }
+    }
+
+    // Overlap triples (global label, identity, volume)
+    DynamicList<scalar> overlapRecords;
+    forAllConstIters(localIndex, iter)
+    {
+        forAllConstIters(overlaps[iter.val()], oiter)
+        {
+            overlapRecords.append(scalar(iter.key()));
+            overlapRecords.append(scalar(oiter.key()));
+            overlapRecords.append(oiter.val());
+        }
+    }
+
+    // Every processor gets everything and takes the same decisions, so
+    // that the state (identities, live list) is the same everywhere
+    List<scalarList> allRecords(Pstream::nProcs());
+    allRecords[Pstream::myProcNo()] = records;
+    Pstream::gatherList(allRecords);
+    Pstream::scatterList(allRecords);
+    List<scalarList> allOverlaps(Pstream::nProcs());
+    allOverlaps[Pstream::myProcNo()] = overlapRecords;
+    Pstream::gatherList(allOverlaps);
+    Pstream::scatterList(allOverlaps);
+
+    // Merge the parts of each region
+    Map<label> regionOf;
+    DynamicList<scalar> merged;
+    for (const scalarList& recs : allRecords)
+    {
+        for (label s = 0; s < recs.size(); s += nRecord)
+        {
+            const label g = label(recs[s]);
+            label k = regionOf.lookup(g, -1);
+            if (k < 0)
+            {
+                k = regionOf.size();
+                regionOf.insert(g, k);
+                for (label i = 0; i < nRecord; ++i)
+                {
+                    merged.append(recs[s + i]);
+                }
+                continue;
+            }
+            scalar* r = &merged[k*nRecord];
+            for (label i = 1; i < 6; ++i)
+            {
+                r[i] += recs[s + i];
+            }
+            for (label i = 6; i < 9; ++i)
+            {
+                r[i] = max(r[i], recs[s + i]);
+            }
+            if (keyLess(&recs[s + 9], r + 9))
+            {
+                std::copy(&recs[s + 9], &recs[s + 13], r + 9);
+            }
+        }
+    }
+
+    const label nRegions = regionOf.size();
+    labelList order(identity(nRegions));
+    std::stable_sort
+    (
+        order.begin(),
+        order.end(),
+        [&merged](const label a, const label b)
+        {
+            return keyLess(&merged[a*nRecord + 9], &merged[b*nRecord + 9]);
+        }
+    );
+    // Region index of each merged region
+    labelList indexOf(nRegions);
+    forAll(order, i)
+    {
+        indexOf[order[i]] = i;
+    }
+
+    List<Map<scalar>> overlap(nRegions);
+    for (const scalarList& recs : allOverlaps)
+    {
+        for (label s = 0; s < recs.size(); s += 3)
+        {
+            const label i = indexOf[regionOf[label(recs[s])]];
+            overlap[i](label(recs[s + 1]), 0) += recs[s + 2];
+        }
+    }
+
+    // Parents: the identity each region overlaps most
+    labelList parent(nRegions, 0);
+    forAll(overlap, i)
+    {
+        scalar best = 0;
+        for (const label j : overlap[i].sortedToc())
+        {
+            if (parent[i] == 0 || clearlyGreater(overlap[i][j], best))
+            {
+                parent[i] = j;
+                best = overlap[i][j];
+            }
+        }
+    }
+
+    // An identity goes to the claimant that overlaps it most
+    Map<label> heir;
+    forAll(parent, i)
+    {
+        const label j = parent[i];
+        if (j == 0)
+        {
+            continue;
+        }
+        const label other = heir.lookup(j, -1);
+        if (other < 0 || clearlyGreater(overlap[i][j], overlap[other][j]))
+        {
+            heir.set(j, i);
+        }
+    }
+
+    // Identities of the regions
+    Map<label> liveIndex;
+    forAll(liveIds_, k)
+    {
+        liveIndex.insert(liveIds_[k], k);
+    }
+
+    labelList ids(nRegions);
+    wordList origin(nRegions);
+    scalarList diameters(nRegions);
+    label nBorn = 0;
+    for (label i = 0; i < nRegions; ++i)
+    {
+        const scalar* r = &merged[order[i]*nRecord];
+        diameters[i] = equivalentDiameter(r[1])/dp_;
+
+        const label j = parent[i];
+        if (j > 0 && heir.lookup(j, -1) == i && liveIndex.found(j))
+        {
+            ids[i] = j;
+            origin[i] = "continued";
+        }
+        else
+        {
+            ids[i] = nextId_++;
+            origin[i] = (j > 0 ? "split" : "new");
+            ++nBorn;
+        }
+    }
+
+    // The identities that end, then the new live list
+    DynamicList<label> endedIds;
+    DynamicList<scalar> endedLifetimes;
+    {
+        Map<label> inherited;
+        forAll(ids, i)
+        {
+            inherited.insert(ids[i], i);
+        }
+        labelHashSet overlapped;
+        for (const Map<scalar>& ov : overlap)
+        {
+            overlapped.insert(ov.toc());
+        }
+
+        labelList newIds(nRegions);
+        scalarList newBorn(nRegions);
+        scalarList newLastSeen(nRegions, t);
+        scalarList newSamples(nRegions, scalar(1));
+        scalarList newMaxD(diameters);
+
+        autoPtr<OFstream>& os = lifetimesPtr_;
+        if (Pstream::master() && !os.valid())
+        {
+            os = newFile
+            (
+                "lifetimes.dat",
+                "time id born lastSeen lifetime nSamples maxD_dp cause"
+            );
+        }
+
+        forAll(liveIds_, k)
+        {
+            const label j = liveIds_[k];
+            if (inherited.found(j))
+            {
+                continue;
+            }
+            const scalar lifetime = t - liveBorn_[k];
+            endedIds.append(j);
+            endedLifetimes.append(lifetime);
+            nEnded_ += 1;
+            sumLifetime_ += lifetime;
+            if (os.valid())
+            {
+                os()<< time().timeName() << ' ' << j << ' ' << liveBorn_[k]
+                    << ' ' << liveLastSeen_[k] << ' ' << lifetime << ' '
+                    << liveSamples_[k] << ' ' << liveMaxD_[k] << ' '
+                    << (overlapped.found(j) ? "merged" : "vanished")
+                    << endl;
+            }
+        }
+
+        forAll(ids, i)
+        {
+            newIds[i] = ids[i];
+            newBorn[i] = t;
+            if (origin[i] == "continued")
+            {
+                const label k = liveIndex[ids[i]];
+                newBorn[i] = liveBorn_[k];
+                newSamples[i] = liveSamples_[k] + 1;
+                newMaxD[i] = max(liveMaxD_[k], diameters[i]);
+            }
+        }
+
+        liveIds_.transfer(newIds);
+        liveBorn_.transfer(newBorn);
+        liveLastSeen_.transfer(newLastSeen);
+        liveSamples_.transfer(newSamples);
+        liveMaxD_.transfer(newMaxD);
+    }
+
+    // The per-cell identities of this sample
+    {
+        scalarField& track = trackIDPtr_->primitiveFieldRef();
+        forAll(region, celli)
+        {
+            track[celli] =
+                region[celli] < 0
+              ? 0
+              : ids[indexOf[regionOf[region[celli]]]];
+        }
+    }
+
+    // Size distribution of this sample and pooled
+    const scalarList edges(sizeEdges());
+    scalarList counts(edges.size(), Zero);
+    for (const scalar d : diameters)
+    {
+        label bini = 0;
+        while (d > edges[bini] && bini < edges.size() - 1)
+        {
+            ++bini;
+        }
+        counts[bini] += 1;
+        sizeCounts_[bini] += 1;
+    }
+
+    // Totals and the time series
+    const scalar hSurface = surfaceHeight(alpha, up);
+    const scalar solidsTotal = gSum(alpha*V);
+    const scalar volumeTotal = gSum(V);
+    scalarList nLocation(4, Zero);
+    scalar Vsum = 0;
+    scalar Vssum = 0;
+    wordList where(nRegions);
+    for (label i = 0; i < nRegions; ++i)
+    {
+        const scalar* r = &merged[order[i]*nRecord];
+        Vsum += r[1];
+        Vssum += r[2];
+        location l = location::emulsion;
+        if (r[6] > 0)
+        {
+            l = location::wall;
+        }
+        else if (r[8] >= hSurface)
+        {
+            l = location::surface;
+        }
+        else if (r[7] > 0)
+        {
+            l = location::bubbleCap;
+        }
+        where[i] = locationNames[l];
+        nLocation[label(l)] += 1;
+    }
+
+    nSamples_ += 1;
+
+    const scalarList values
+    ({
+        scalar(nRegions),
+        solidsTotal > VSMALL ? Vssum/solidsTotal : 0,
+        volumeTotal > VSMALL ? Vsum/volumeTotal : 0,
+        nRegions ? sum(diameters)/nRegions : 0,
+        nRegions ? max(diameters) : 0,
+        nLocation[0],
+        nLocation[1],
+        nLocation[2],
+        nLocation[3],
+        scalar(nBorn),
+        scalar(endedIds.size()),
+        nEnded_ > 0 ? sumLifetime_/nEnded_ : 0,
+        nEnded_,
+        hSurface
+    });
+
+    Log << type() << ' ' << name() << ": " << nRegions
+        << " agglomerates holding " << values[1] << " of the solids, mean d "
+        << values[3] << " d_p, " << nBorn << " born, " << endedIds.size()
+        << " ended" << endl;
+
+    writeSeries
+    (
+        "agglomerates.dat",
+        "time count solidsFraction volumeFraction meanD_dp maxD_dp nWall"
+        " nSurface nBubbleCap nEmulsion nBorn nEnded meanLifetime"
+        " nEndedTotal surfaceHeight",
+        values
+    );
+
+    if (!Pstream::master())
+    {
+        return;
+    }
+
+    if (!regionsPtr_.valid())
+    {
+        regionsPtr_ = newFile
+        (
+            "regions.dat",
+            "time index id volume solidsVolume d_mm d_dp alphaMean cx cy cz"
+            " location origin parent"
+        );
+    }
+    for (label i = 0; i < nRegions; ++i)
+    {
+        const scalar* r = &merged[order[i]*nRecord];
+        const vector centroid(r[3]/r[1], r[4]/r[1], r[5]/r[1]);
+        regionsPtr_()
+            << time().timeName() << ' ' << i << ' ' << ids[i] << ' ' << r[1]
+            << ' ' << r[2] << ' ' << 1e3*diameters[i]*dp_ << ' '
+            << diameters[i] << ' ' << r[2]/r[1] << ' ' << centroid.x()
+            << ' ' << centroid.y() << ' ' << centroid.z() << ' ' << where[i]
+            << ' ' << origin[i] << ' ' << parent[i] << nl;
+    }
+    regionsPtr_().flush();
+
+    if (!sizePtr_.valid())
+    {
+        OStringStream header;
+        header << "time";
+        for (const scalar e : edges)
+        {
+            if (e < GREAT)
+            {
+                header << ' ' << e;
+            }
+            else
+            {
+                header << " inf";
+            }
+        }
+        sizePtr_ = newFile("sizeDistribution.dat", header.str());
+    }
+    OFstream& os = sizePtr_();
+    os  << time().timeName();
+    scalar cumulative = 0;
+    for (const scalar c : counts)
+    {
+        cumulative += c;
+        os  << ' ' << (nRegions ? cumulative/nRegions : 0);
+    }
+    os  << endl;
+}
+
+
+void Foam::functionObjects::agglomerates::writeState()
+{
+    setPreciseProperty("nSamples", nSamples_);
+    setPreciseProperty("nextId", nextId_);
+    setPreciseProperty("liveIds", liveIds_);
+    setPreciseProperty("liveBorn", liveBorn_);
+    setPreciseProperty("liveLastSeen", liveLastSeen_);
+    setPreciseProperty("liveSamples", liveSamples_);
+    setPreciseProperty("liveMaxD", liveMaxD_);
+    setPreciseProperty("sizeCounts", sizeCounts_);
+    setPreciseProperty("nEnded", nEnded_);
+    setPreciseProperty("sumLifetime", sumLifetime_);
+
+    volScalarField& track = trackIDPtr_();
+    track.instance() = time().timeName();
+    writeStateField(track);
+
+    if (writeField_)
+    {
+        volScalarField ids
+        (
+            IOobject
+            (
+                "agglomerateID",
+                time().timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            ),
+            track
+        );
+        ids.write();
+    }
+
+    autoPtr<OFstream> osPtr
+    (
+        newFile("sizeCDF.dat", "dByDp_upper count CDF")
+    );
+    if (osPtr.valid())
+    {
+        writeHistogram(osPtr(), sizeEdges(), sizeCounts_);
+    }
+}
+
+
+// ************************************************************************* //
