@@ -474,3 +474,43 @@ def test_missing_particle_diameter(site_foam: Runner, known: Path) -> None:
     text = proc.stdout + proc.stderr
     assert proc.returncode != 0
     assert "Entry dp of agglomerates" in text, text[-2000:]
+
+
+# --------------------------------------------------------------------------
+# Pictures
+
+
+def test_outline_segments_follow_the_cell_edges() -> None:
+    from cohesivefoam import pictures
+
+    iy, ix = np.divmod(np.arange(16), 4)
+    grid = pictures.make_grid(np.c_[(ix + 0.5) * DX, (iy + 0.5) * DX, np.zeros(16)])
+    mask = np.zeros(16, dtype=bool)
+    mask[[5, 6, 9, 10]] = True  # the middle 2 x 2 block
+    segments = pictures.outline_segments(grid, mask)
+    assert len(segments) == 8
+    xs = {x for seg in segments for x, _ in seg}
+    ys = {y for seg in segments for _, y in seg}
+    assert min(xs) == pytest.approx(DX) and max(xs) == pytest.approx(3 * DX)
+    assert min(ys) == pytest.approx(DX) and max(ys) == pytest.approx(3 * DX)
+    length = sum(math.dist(a, b) for a, b in segments)
+    assert length == pytest.approx(8 * DX)
+
+
+def test_pictures_of_the_agglomerates(site_foam: Runner, known: Path) -> None:
+    from cohesivefoam import pictures
+
+    case = clone(known, known.parent / "pictures")
+    shutil.rmtree(case / "postProcessing", ignore_errors=True)
+    write_frame(case, "2", [EMULSION, rect(6, 7, 11, 11)])
+    post(site_foam, case, func="agglomerates(writeField=true)")
+    written = {p.name for p in pictures.make_pictures(case)}
+    assert {"voidage.png", "agglomerates.png"} <= written
+    image = pictures.matplotlib.image.imread(case / "pictures/agglomerates.png")
+    assert len(np.unique(image.reshape(-1, image.shape[-1]), axis=0)) > 50
+    # the outlines drawn on the voidage of time 1: the blobs' perimeters
+    data = pictures.load_case(case)
+    ids = pictures.agglomerate_ids(data, case / "1")
+    assert ids is not None
+    segments = pictures.outline_segments(data.grid, ids > 0.5)
+    assert len(segments) == 8 + 6 + 6 + 12 + 8

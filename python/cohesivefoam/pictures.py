@@ -11,7 +11,13 @@ Written into ``CASE/pictures/``:
 - ``cdf.png``: cumulative distributions of R_tau = tau_shear / tau_yield and
   of eps_s (``RtauCDF.dat``/``alphaCDF.dat``, or the written fields);
 - ``profile.png``: laterally averaged eps_s along the height;
-- ``snapshots.png``: the voidage at the last written times.
+- ``snapshots.png``: the voidage at the last written times;
+- ``agglomerates.png`` (when the case ran the ``agglomerates`` function
+  object): the number of agglomerates and the solids fraction they hold over
+  time, and their size distribution (d_eq/d_p, pooled and last sample).
+
+The voidage picture outlines the agglomerates (cells with a non-zero
+``agglomerateID``, written by ``agglomerates`` with ``writeField true``).
 
 Fields are read with foamlib, the cell centres from the ``C`` field of
 ``postProcess -func writeCellCentres`` or computed from constant/polyMesh.
@@ -336,6 +342,11 @@ def voidage_picture(data: CaseData, path: Path) -> Path:
     artist = draw_map(ax, data.grid, voidage, VOIDAGE_CMAP, VOIDAGE_NORM)
     fig.colorbar(artist, ax=ax, label=r"voidage $1-\varepsilon_s$ [-]", shrink=0.8)
     title = f"t = {t:g} s"
+    ids = agglomerate_ids(data, directory)
+    if ids is not None:
+        draw_outlines(ax, data.grid, ids > 0.5)
+        n = len(np.unique(np.round(ids[ids > 0.5])))
+        title += f"\nred outlines: {n} agglomerates ({AGGLOMERATE_FIELD})"
     if (directory / f"U.{PHASE}").is_file():
         speed = _velocity_arrows(ax, data, directory, 1.0 - voidage)
         if speed is not None:
@@ -376,6 +387,57 @@ def _velocity_arrows(
         alpha=0.9,
     )
     return speed
+
+
+#: The per-cell agglomerate identities (0: none) of the agglomerates
+#: function object
+AGGLOMERATE_FIELD = "agglomerateID"
+OUTLINE_COLOUR = "red"
+
+
+def agglomerate_ids(data: CaseData, directory: Path) -> FloatArray | None:
+    """The agglomerateID field of a time directory, None when absent."""
+    if not (directory / AGGLOMERATE_FIELD).is_file():
+        return None
+    return data.field(directory, AGGLOMERATE_FIELD)
+
+
+Segment = tuple[tuple[float, float], tuple[float, float]]
+
+
+def outline_segments(grid: Grid, mask: npt.NDArray[np.bool_]) -> list[Segment]:
+    """The cell faces between masked and other cells (the outlines of the
+    masked regions along the cell edges), in metres; structured grids only
+    (else none)."""
+    if grid.image_index is None or grid.x_edges is None or grid.y_edges is None:
+        return []
+    ny, nx = grid.shape
+    image = np.zeros(ny * nx, dtype=bool)
+    image[grid.image_index] = mask
+    padded = np.pad(image.reshape(ny, nx), 1)
+    xe, ye = grid.x_edges, grid.y_edges
+    segments: list[Segment] = []
+    # faces normal to x: between columns k-1 and k of the padded image
+    for j, k in zip(*np.nonzero(padded[1:-1, 1:] != padded[1:-1, :-1]), strict=True):
+        segments.append(((xe[k], ye[j]), (xe[k], ye[j + 1])))
+    for j, i in zip(*np.nonzero(padded[1:, 1:-1] != padded[:-1, 1:-1]), strict=True):
+        segments.append(((xe[i], ye[j]), (xe[i + 1], ye[j])))
+    return [((float(a), float(b)), (float(c), float(d))) for (a, b), (c, d) in segments]
+
+
+def draw_outlines(ax: Axes, grid: Grid, mask: npt.NDArray[np.bool_]) -> None:
+    """Outline the masked cells in red (millimetres); on an unstructured grid
+    the cells are marked by dots."""
+    from matplotlib.collections import LineCollection
+
+    segments = outline_segments(grid, mask)
+    if segments:
+        scaled = [
+            ((a * 1e3, b * 1e3), (c * 1e3, d * 1e3)) for (a, b), (c, d) in segments
+        ]
+        ax.add_collection(LineCollection(scaled, colors=OUTLINE_COLOUR, linewidths=0.9))
+    elif mask.any():
+        ax.scatter(grid.x[mask] * 1e3, grid.y[mask] * 1e3, s=2, c=OUTLINE_COLOUR)
 
 
 def snapshots_picture(data: CaseData, path: Path, count: int = 6) -> Path:
@@ -655,6 +717,73 @@ def profile_picture(data: CaseData, path: Path) -> Path:
 
 
 # ---------------------------------------------------------------------------
+# Agglomerates
+
+AGGLOMERATE_SERIES = "agglomerates.dat"
+
+
+def agglomerates_picture(data: CaseData, path: Path) -> Path:
+    """Count and held solids fraction over time; size distributions."""
+    series = outputs.read_series(data.case, AGGLOMERATE_SERIES)
+    if series is None or not len(series):
+        raise PicturesError(
+            f"{data.case}: no {AGGLOMERATE_SERIES} (agglomerates function object)"
+        )
+    fig, (ax_n, ax_d) = plt.subplots(1, 2, figsize=(10, 4.4), layout="constrained")
+    t = series.column("time")
+    ax_n.plot(t, series.column("count"), color="tab:red", lw=1.2, label="count")
+    ax_n.set_xlabel("t [s]")
+    ax_n.set_ylabel("number of agglomerates [-]", color="tab:red")
+    ax_f = ax_n.twinx()
+    ax_f.plot(t, series.column("solidsFraction"), color="tab:blue", lw=1.0)
+    ax_f.set_ylabel("solids fraction held [-]", color="tab:blue")
+    last = series.last()
+    ax_n.set_title(
+        f"mean lifetime {float(last['meanLifetime']):.3g} s"
+        f" ({float(last['nEndedTotal']):.0f} ended)",
+        fontsize=9,
+    )
+    ax_n.grid(alpha=0.3)
+
+    pooled = outputs.read_latest(data.case, "sizeCDF.dat")
+    if pooled is not None and len(pooled):
+        x = pooled.column(pooled.columns[0])
+        keep = np.isfinite(x)
+        ax_d.step(
+            x[keep],
+            pooled.column("CDF")[keep],
+            where="post",
+            color="tab:red",
+            lw=2,
+            label=f"all samples ({pooled.column('count').sum():.0f} agglomerates)",
+        )
+    per_sample = outputs.read_series(data.case, "sizeDistribution.dat")
+    if per_sample is not None and len(per_sample):
+        edges = np.array([float(c) for c in per_sample.columns[1:]])
+        row = np.array([float(v) for v in per_sample.rows[-1][1:]])
+        keep = np.isfinite(edges)
+        ax_d.step(
+            edges[keep],
+            row[keep],
+            where="post",
+            color="k",
+            lw=1,
+            ls="--",
+            label=f"t = {float(per_sample.rows[-1][0]):g} s",
+        )
+    ax_d.set_xscale("log")
+    ax_d.set_ylim(0, 1.02)
+    ax_d.set_xlabel(r"equivalent diameter $d/d_p$ [-]")
+    ax_d.set_ylabel("cumulative fraction of agglomerates [-]")
+    ax_d.grid(alpha=0.3, which="both")
+    if ax_d.get_legend_handles_labels()[0]:
+        ax_d.legend(loc="lower right", fontsize=9)
+    ax_d.set_title("size distribution (number)", fontsize=9)
+    _title(fig, "agglomerates", data.case, data.params)
+    return _save(fig, path)
+
+
+# ---------------------------------------------------------------------------
 
 
 def make_pictures(case: Path, out_dir: Path | None = None) -> list[Path]:
@@ -672,4 +801,6 @@ def make_pictures(case: Path, out_dir: Path | None = None) -> list[Path]:
         cdf_picture(data, out / "cdf.png"),
         profile_picture(data, out / "profile.png"),
     ]
+    if outputs.output_files(case, AGGLOMERATE_SERIES):
+        written.append(agglomerates_picture(data, out / "agglomerates.png"))
     return written

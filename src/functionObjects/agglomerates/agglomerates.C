@@ -338,6 +338,25 @@ Foam::scalar Foam::functionObjects::agglomerates::surfaceHeight
 }
 
 
+void Foam::functionObjects::agglomerates::writeIdField() const
+{
+    volScalarField ids
+    (
+        IOobject
+        (
+            "agglomerateID",
+            time().timeName(),
+            mesh_,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        trackIDPtr_()
+    );
+    ids.write();
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::functionObjects::agglomerates::agglomerates
@@ -357,6 +376,7 @@ Foam::functionObjects::agglomerates::agglomerates
     sizeMin_(1),
     sizeMax_(1000),
     writeField_(false),
+    writeRegions_(true),
     nextId_(1),
     nEnded_(0),
     sumLifetime_(0)
@@ -415,7 +435,7 @@ bool Foam::functionObjects::agglomerates::read(const dictionary& dict)
         ({
             "criterion", "pTensile", "pCompressive", "Rtau", "tauShear",
             "tauYield", "alphaMin", "bubbleAlpha", "surfaceQuantile", "dp",
-            "nSizeBins", "sizeMin", "sizeMax", "writeField"
+            "nSizeBins", "sizeMin", "sizeMax", "writeField", "writeRegions"
         })
     );
 
@@ -445,6 +465,7 @@ bool Foam::functionObjects::agglomerates::read(const dictionary& dict)
     sizeMax_ =
         readScalarInRange(dict, "sizeMax", 1000, sizeMin_*(1 + SMALL), GREAT);
     writeField_ = dict.lookupOrDefault<bool>("writeField", false);
+    writeRegions_ = dict.lookupOrDefault<bool>("writeRegions", true);
     dp_ = readDp(dict);
 
     if (sizeCounts_.size() != nSizeBins_ + 2)
@@ -829,6 +850,12 @@ void Foam::functionObjects::agglomerates::sample()
         }
     }
 
+    // postProcess: every selected time gets its field (ParaView)
+    if (postProcess && writeField_)
+    {
+        writeIdField();
+    }
+
     // Size distribution of this sample and pooled
     const scalarList edges(sizeEdges());
     scalarList counts(edges.size(), Zero);
@@ -912,7 +939,7 @@ void Foam::functionObjects::agglomerates::sample()
         return;
     }
 
-    if (!regionsPtr_.valid())
+    if (writeRegions_ && !regionsPtr_.valid())
     {
         regionsPtr_ = newFile
         (
@@ -921,7 +948,7 @@ void Foam::functionObjects::agglomerates::sample()
             " location origin parent"
         );
     }
-    for (label i = 0; i < nRegions; ++i)
+    for (label i = 0; writeRegions_ && i < nRegions; ++i)
     {
         const scalar* r = &merged[order[i]*nRecord];
         const vector centroid(r[3]/r[1], r[4]/r[1], r[5]/r[1]);
@@ -932,7 +959,10 @@ void Foam::functionObjects::agglomerates::sample()
             << ' ' << centroid.y() << ' ' << centroid.z() << ' ' << where[i]
             << ' ' << origin[i] << ' ' << parent[i] << nl;
     }
-    regionsPtr_().flush();
+    if (writeRegions_)
+    {
+        regionsPtr_().flush();
+    }
 
     if (!sizePtr_.valid())
     {
@@ -982,20 +1012,7 @@ void Foam::functionObjects::agglomerates::writeState()
 
     if (writeField_)
     {
-        volScalarField ids
-        (
-            IOobject
-            (
-                "agglomerateID",
-                time().timeName(),
-                mesh_,
-                IOobject::NO_READ,
-                IOobject::NO_WRITE,
-                false
-            ),
-            track
-        );
-        ids.write();
+        writeIdField();
     }
 
     autoPtr<OFstream> osPtr

@@ -77,7 +77,8 @@ Description
       (solidsFraction: solids volume in agglomerates / all solids volume;
       volumeFraction: their volume / mesh volume; meanLifetime: mean of the
       lifetimes ended so far, 0 before any; diameters in d_p);
-    - regions.dat, one line per region and sample:
+    - regions.dat (unless writeRegions false: long runs sampled every step
+      make it large), one line per region and sample:
       \c # time index id volume solidsVolume d_mm d_dp alphaMean cx cy cz
       \c location origin parent
     - sizeDistribution.dat, per sample: the number CDF of d/d_p at the
@@ -93,7 +94,8 @@ Description
     pooled histogram and the lifetime sums in the function-object state, so
     that 0 -> T and 0 -> T/2 -> T give the same identities and lifetimes.
     With \c writeField true the identities are also written as the field
-    \c agglomerateID (0: no agglomerate) at write times, for ParaView.
+    \c agglomerateID (0: no agglomerate) at write times (postProcess: at
+    every selected time), for ParaView.
 
 Usage
     \verbatim
@@ -111,6 +113,7 @@ Usage
         sizeMin         1;          // d/d_p of the first edge, > 0
         sizeMax         1000;       // d/d_p of the last edge, > sizeMin
         writeField      false;      // write agglomerateID
+        writeRegions    true;       // write regions.dat
         // dp 148e-6;  pTensile, pCompressive, Rtau (or tauShear, tauYield)
     }
     \endverbatim
@@ -191,6 +194,9 @@ private:
         //- Write the field agglomerateID at write times
         bool writeField_;
 
+        //- Write regions.dat (one line per region and sample)
+        bool writeRegions_;
+
         //- Identities of the last sample per cell (0: none)
         autoPtr<volScalarField> trackIDPtr_;
 
@@ -235,6 +241,9 @@ private:
 
         //- Equivalent diameter [m] of a region of volume V
         scalar equivalentDiameter(const scalar V) const;
+
+        //- Write the identities as the field agglomerateID
+        void writeIdField() const;
 
         //- The bed surface height (solids-volume quantile)
         scalar surfaceHeight
