@@ -2,6 +2,7 @@
 
 cohesivefoam regime-map --nbo 48,960,3840 --alpha-coh1 0.01,0.05 --u-ratio 5
 cohesivefoam plot regimeMap
+cohesivefoam chart regimeMap
 cohesivefoam summary regimeMap/NBo960_aCoh0.05_u5
 cohesivefoam pictures run/liBed2D
 """
@@ -73,6 +74,18 @@ def _regime_map_parser(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument(
         "--u-ratio", type=_values, default=[5.0], help="u/u_mf values (default 5)"
+    )
+    p.add_argument(
+        "--dp",
+        type=_values,
+        help="particle diameters [m], e.g. 1e-4,148e-6 (default: the template's); "
+        "u_mf follows Wen & Yu (1966) scaled to the template's u_mf",
+    )
+    p.add_argument(
+        "--fixed-cohesion-force",
+        action="store_true",
+        help="with --dp: keep the cohesive force F_coh,max of the template's "
+        "diameter (N_Bo scales with d_p^-3) instead of N_Bo",
     )
     p.add_argument(
         "--template",
@@ -183,10 +196,22 @@ def _run_regime_map(args: argparse.Namespace) -> int:
     names = tuple(n.strip() for n in args.entry_names.split(","))
     if len(names) != 3 or not all(names):
         raise StudyError(f"--entry-names needs three names, got {args.entry_names!r}")
+    points = make_points(args.nbo, args.alpha_coh1, args.u_ratio)
+    if args.fixed_cohesion_force and args.dp is None:
+        raise StudyError("--fixed-cohesion-force needs --dp")
+    if args.dp is not None:
+        from cohesivefoam.chart import diameter_points, read_material
+
+        points = diameter_points(
+            points,
+            args.dp,
+            read_material(args.template),
+            args.fixed_cohesion_force,
+        )
     settings = StudySettings(
         template=args.template,
         study_dir=args.study_dir,
-        points=make_points(args.nbo, args.alpha_coh1, args.u_ratio),
+        points=points,
         end_time=args.end_time,
         average_from=args.average_from,
         parameters_file=args.parameters_file,
@@ -241,6 +266,12 @@ def main(argv: list[str] | None = None) -> int:
         "plot", help="plot a regime-map study (PNG and SVG in STUDYDIR/plots)"
     )
     p_plot.add_argument("study_dir", type=Path, metavar="STUDYDIR")
+    p_chart = sub.add_parser(
+        "chart",
+        help="place a study on the fluidization chart of Grace (d*, u*) with "
+        "Geldart's groups (PNG, SVG and CSV in STUDYDIR/plots)",
+    )
+    p_chart.add_argument("study_dir", type=Path, metavar="STUDYDIR")
     p_sum = sub.add_parser("summary", help="print one case's outcome")
     p_sum.add_argument("case", type=Path, metavar="CASE")
     p_sum.add_argument("--average-from", type=float, help="averaging window start")
@@ -267,6 +298,12 @@ def main(argv: list[str] | None = None) -> int:
             figures = make_plots(args.study_dir)
             for name in figures:
                 print(os.fspath(args.study_dir / "plots" / f"{name}.png"), "(and .svg)")
+            return 0
+        if args.command == "chart":
+            from cohesivefoam.chart import make_chart
+
+            for path in make_chart(args.study_dir):
+                print(os.fspath(path))
             return 0
         if args.command == "summary":
             from cohesivefoam.summary import format_summary, summary_lines

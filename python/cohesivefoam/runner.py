@@ -901,11 +901,7 @@ class StudyRunner:
             if name in seen or not isinstance(values, dict):
                 continue
             try:
-                point = Point(
-                    float(values["N_Bo"]),
-                    float(values["alphaCoh1"]),
-                    float(values["uByUmf"]),
-                )
+                point = Point.from_dict(values)
             except (KeyError, TypeError, ValueError):
                 continue
             end = entry.get("end_time")

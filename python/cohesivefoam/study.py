@@ -136,17 +136,28 @@ def format_value(x: float) -> str:
     return f"{x:.{VALUE_DIGITS}g}"
 
 
+#: The particle diameter entry (constant/phaseProperties) and the u_mf entry
+#: (PARAMETERS_FILE) that a diameter sweep (regime-map --dp) sets
+PHASE_PROPERTIES = "constant/phaseProperties"
+DIAMETER_KEYS = ("particles", "constantCoeffs", "d")
+ENTRY_UMF = "umf"
+
+
 @dataclass(frozen=True)
 class Point:
     nbo: float
     alpha_coh1: float
     u_ratio: float
+    #: particle diameter [m] and its u_mf [m/s]; None: the template's
+    dp: float | None = None
+    umf: float | None = None
 
     @property
     def name(self) -> str:
+        dp = "" if self.dp is None else f"_dp{format_value(self.dp)}"
         return (
             f"NBo{format_value(self.nbo)}_aCoh{format_value(self.alpha_coh1)}"
-            f"_u{format_value(self.u_ratio)}"
+            f"_u{format_value(self.u_ratio)}{dp}"
         )
 
     def entries(
@@ -156,7 +167,22 @@ class Point:
         return dict(zip(names, (self.nbo, self.alpha_coh1, self.u_ratio), strict=True))
 
     def as_dict(self) -> dict[str, float]:
-        return {"N_Bo": self.nbo, "alphaCoh1": self.alpha_coh1, "uByUmf": self.u_ratio}
+        out = {"N_Bo": self.nbo, "alphaCoh1": self.alpha_coh1, "uByUmf": self.u_ratio}
+        if self.dp is not None and self.umf is not None:
+            out.update(d_p=self.dp, umf=self.umf)
+        return out
+
+    @classmethod
+    def from_dict(cls, values: dict[str, Any]) -> Point:
+        """The inverse of as_dict (KeyError, TypeError, ValueError if bad)."""
+        dp, umf = values.get("d_p"), values.get("umf")
+        return cls(
+            float(values["N_Bo"]),
+            float(values["alphaCoh1"]),
+            float(values["uByUmf"]),
+            None if dp is None else float(dp),
+            None if umf is None else float(umf),
+        )
 
 
 def make_points(
@@ -366,17 +392,51 @@ def clone_point(
         FoamCase(template).clone(dst)
     params = _private_copy(dst, rel)
     wanted = point.entries(entry_names)
+    if point.dp is not None and point.umf is not None:
+        wanted[ENTRY_UMF] = point.umf
+        set_diameter(_private_copy(dst, PHASE_PROPERTIES), point.dp)
     set_entries(params, wanted)
-    check_point_entries(params, point, entry_names)
+    check_point_entries(params, point, entry_names, dst)
     set_control(dst, start_from="startTime", end=end)
 
 
+def set_diameter(path: Path, dp: float) -> None:
+    """Set the particle diameter of a phaseProperties file (an error when the
+    entry is not there: the study only changes entries the case has)."""
+    f = FoamFile(path)
+    try:
+        f[DIAMETER_KEYS]
+    except KeyError:
+        raise MissingEntryError(
+            f"{path} has no entry {'/'.join(DIAMETER_KEYS)} (a constant"
+            " particle diameter): --dp needs it"
+        ) from None
+    with f:
+        f[DIAMETER_KEYS] = dp
+
+
 def check_point_entries(
-    params: Path, point: Point, entry_names: tuple[str, str, str] = DEFAULT_ENTRIES
+    params: Path,
+    point: Point,
+    entry_names: tuple[str, str, str] = DEFAULT_ENTRIES,
+    case: Path | None = None,
 ) -> None:
-    """The case's parameters are the point's (its name says what it runs)."""
+    """The case's parameters are the point's (its name says what it runs);
+    with ``case``, its particle diameter too."""
     back = FoamFile(params)
-    for key, value in point.entries(entry_names).items():
+    wanted: dict[str, float | str] = dict(point.entries(entry_names))
+    if point.dp is not None and point.umf is not None:
+        wanted[ENTRY_UMF] = point.umf
+        if case is not None:
+            got = FoamFile(case / PHASE_PROPERTIES).get(DIAMETER_KEYS)
+            if not isinstance(got, int | float) or not math.isclose(
+                float(got), point.dp, rel_tol=1e-12, abs_tol=0.0
+            ):
+                raise StudyError(
+                    f"{case / PHASE_PROPERTIES}: d is {got!r} after setting it"
+                    f" to {point.dp!r} for point {point.name}"
+                )
+    for key, value in wanted.items():
         got = back.get(key)
         if not isinstance(got, int | float) or not math.isclose(
             float(got), float(value), rel_tol=1e-12, abs_tol=0.0
