@@ -381,6 +381,30 @@ def test_identities_and_lifetimes(site_foam: Runner, tracked: Path) -> None:
     assert last["nEndedTotal"] == 2
 
 
+def test_agglomerate_figures(
+    site_foam: Runner, tracked: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """cohesivefoam agglomerates: the figures of the tracked frames."""
+    from cohesivefoam import cli
+
+    case = clone(tracked, tracked.parent / "figures")
+    post(site_foam, case)
+    cells = {"1": [4, 10], "2": [4, 2, 4], "3": [4, 10], "4": [4, 10], "5": [4, 10]}
+    d = [math.sqrt(4 * n / math.pi) * DX / DP for t in cells for n in cells[t]]
+    assert cli.main(["agglomerates", str(case)]) == 0
+    lines = dict(line.split("  ", 1) for line in capsys.readouterr().out.splitlines())
+    got = {k.strip(): v.strip() for k, v in lines.items()}
+    assert got["samples"] == "5 (1 to 5 s)"
+    assert float(got["mean count"]) == pytest.approx(11 / 5)
+    assert float(got["mean d_eq [d_p]"]) == pytest.approx(np.mean(d), rel=5e-3)
+    assert float(got["largest d_eq [d_p]"]) == pytest.approx(max(d), rel=5e-3)
+    assert got["mean lifetime [s]"] == "2 (2 ended)"
+    assert cli.main(["agglomerates", str(case), "--from", "4"]) == 0
+    assert "2 (4 to 5 s)" in capsys.readouterr().out
+    assert cli.main(["agglomerates", str(case), "--from", "9"]) == 2
+    assert "no sample" in capsys.readouterr().err
+
+
 def _state(case: Path, time: str) -> str:
     text = (
         case / time / "uniform/functionObjects/functionObjectProperties"

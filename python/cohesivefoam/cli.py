@@ -272,6 +272,12 @@ def main(argv: list[str] | None = None) -> int:
         "Geldart's groups (PNG, SVG and CSV in STUDYDIR/plots)",
     )
     p_chart.add_argument("study_dir", type=Path, metavar="STUDYDIR")
+    p_agg = sub.add_parser(
+        "agglomerates",
+        help="print one case's agglomerate figures (agglomerates.dat)",
+    )
+    p_agg.add_argument("case", type=Path, metavar="CASE")
+    p_agg.add_argument("--from", dest="start", type=float, help="first sample time [s]")
     p_sum = sub.add_parser("summary", help="print one case's outcome")
     p_sum.add_argument("case", type=Path, metavar="CASE")
     p_sum.add_argument("--average-from", type=float, help="averaging window start")
@@ -304,6 +310,12 @@ def main(argv: list[str] | None = None) -> int:
 
             for path in make_chart(args.study_dir):
                 print(os.fspath(path))
+            return 0
+        if args.command == "agglomerates":
+            from cohesivefoam.agglomerate_stats import figures
+
+            for label, value in figures(args.case, args.start).lines():
+                print(f"{label:<24} {value}")
             return 0
         if args.command == "summary":
             from cohesivefoam.summary import format_summary, summary_lines

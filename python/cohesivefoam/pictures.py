@@ -755,7 +755,8 @@ def agglomerates_picture(data: CaseData, path: Path) -> Path:
             where="post",
             color="tab:red",
             lw=2,
-            label=f"all samples ({pooled.column('count').sum():.0f} agglomerates)",
+            label=f"all {len(series)} samples"
+            f" ({pooled.column('count').sum():.0f} regions)",
         )
     per_sample = outputs.read_series(data.case, "sizeDistribution.dat")
     if per_sample is not None and len(per_sample):

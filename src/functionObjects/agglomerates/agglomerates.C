@@ -357,6 +357,76 @@ void Foam::functionObjects::agglomerates::writeIdField() const
 }
 
 
+void Foam::functionObjects::agglomerates::locationFlags
+(
+    const boolList& mask,
+    const scalarField& alpha,
+    const vector& up,
+    boolList& wallCell,
+    boolList& capCell
+) const
+{
+    const vectorField& C = mesh_.C().primitiveField();
+    wallCell = mask;
+    wallCell = false;
+    capCell = wallCell;
+
+    const auto below = [&up](const vector& d)
+    {
+        return (d & up) < -0.5*mag(d);
+    };
+    const labelUList& own = mesh_.owner();
+    const labelUList& nei = mesh_.neighbour();
+    forAll(nei, facei)
+    {
+        const label o = own[facei];
+        const label n = nei[facei];
+        const vector d(C[n] - C[o]);
+        if (mask[o] && alpha[n] < bubbleAlpha_ && below(d))
+        {
+            capCell[o] = true;
+        }
+        if (mask[n] && alpha[o] < bubbleAlpha_ && below(-d))
+        {
+            capCell[n] = true;
+        }
+    }
+
+    scalarList nbrAlpha;
+    syncTools::swapBoundaryCellList(mesh_, alpha, nbrAlpha);
+    pointField nbrC;
+    syncTools::swapBoundaryCellPositions(mesh_, C, nbrC);
+
+    for (const polyPatch& pp : mesh_.boundaryMesh())
+    {
+        const labelUList& faceCells = pp.faceCells();
+        const bool wall = isA<wallPolyPatch>(pp);
+        forAll(faceCells, i)
+        {
+            const label celli = faceCells[i];
+            const label bFacei = pp.start() - nei.size() + i;
+            if (!mask[celli])
+            {
+                continue;
+            }
+            if (wall)
+            {
+                wallCell[celli] = true;
+            }
+            else if
+            (
+                pp.coupled()
+             && nbrAlpha[bFacei] < bubbleAlpha_
+             && below(nbrC[bFacei] - C[celli])
+            )
+            {
+                capCell[celli] = true;
+            }
+        }
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::functionObjects::agglomerates::agglomerates
@@ -489,69 +559,13 @@ void Foam::functionObjects::agglomerates::sample()
     const vectorField& C = mesh_.C().primitiveField();
     const vector up(upDirection());
     const scalar t = time().value();
-    const label nCells = mesh_.nCells();
-
     const boolList mask(candidates(alpha));
     const labelList region(regionLabels(mask));
 
     // Cells on a wall, cells with a dilute face neighbour below
-    boolList wallCell(nCells, false);
-    boolList capCell(nCells, false);
-    const auto below = [&up](const vector& d)
-    {
-        return (d & up) < -0.5*mag(d);
-    };
-    {
-        const labelUList& own = mesh_.owner();
-        const labelUList& nei = mesh_.neighbour();
-        forAll(nei, facei)
-        {
-            const label o = own[facei];
-            const label n = nei[facei];
-            const vector d(C[n] - C[o]);
-            if (mask[o] && alpha[n] < bubbleAlpha_ && below(d))
-            {
-                capCell[o] = true;
-            }
-            if (mask[n] && alpha[o] < bubbleAlpha_ && below(-d))
-            {
-                capCell[n] = true;
-            }
-        }
-
-        scalarList nbrAlpha;
-        syncTools::swapBoundaryCellList(mesh_, alpha, nbrAlpha);
-        pointField nbrC;
-        syncTools::swapBoundaryCellPositions(mesh_, C, nbrC);
-
-        for (const polyPatch& pp : mesh_.boundaryMesh())
-        {
-            const labelUList& faceCells = pp.faceCells();
-            const bool wall = isA<wallPolyPatch>(pp);
-            forAll(faceCells, i)
-            {
-                const label celli = faceCells[i];
-                const label bFacei = pp.start() - nei.size() + i;
-                if (!mask[celli])
-                {
-                    continue;
-                }
-                if (wall)
-                {
-                    wallCell[celli] = true;
-                }
-                else if
-                (
-                    pp.coupled()
-                 && nbrAlpha[bFacei] < bubbleAlpha_
-                 && below(nbrC[bFacei] - C[celli])
-                )
-                {
-                    capCell[celli] = true;
-                }
-            }
-        }
-    }
+    boolList wallCell;
+    boolList capCell;
+    locationFlags(mask, alpha, up, wallCell, capCell);
 
     // This processor's part of each region, and its overlaps with the
     // identities of the previous sample

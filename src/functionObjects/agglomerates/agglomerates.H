@@ -239,6 +239,17 @@ private:
         //  cell number of the region's cells
         labelList regionLabels(const boolList& mask) const;
 
+        //- Cells of \p mask with a wall face, and with a face neighbour
+        //  below them that is a bubble cell (eps_s < bubbleAlpha)
+        void locationFlags
+        (
+            const boolList& mask,
+            const scalarField& alpha,
+            const vector& up,
+            boolList& wallCell,
+            boolList& capCell
+        ) const;
+
         //- Equivalent diameter [m] of a region of volume V
         scalar equivalentDiameter(const scalar V) const;
 
