@@ -266,6 +266,8 @@ REGIME_COLOURS = {
     "stationary": "tab:red",
 }
 MARKERS = "osD^v<>ph*"
+#: sideways factor between points drawn at the same position
+SPREAD = 1.12
 
 
 def chart_rows(study_dir: Path) -> tuple[list[dict[str, Any]], Material]:
@@ -335,9 +337,20 @@ def make_chart(study_dir: Path) -> list[Path]:
     fig, ax = plt.subplots(figsize=(7, 5.5), layout="constrained")
     nbos = sorted({r["N_Bo"] for r in rows})
     marker = {v: MARKERS[k % len(MARKERS)] for k, v in enumerate(nbos)}
-    for r in rows:
+    # points at the same (d*, u*) (several N_Bo or alpha_coh,1) are spread
+    # sideways by 12 % each so that none hides another; chart.csv has the
+    # exact values
+    groups: dict[tuple[float, float], list[int]] = {}
+    for k, r in enumerate(rows):
+        key = (round(math.log(r["d_star"]), 6), round(math.log(r["u_star"]), 6))
+        groups.setdefault(key, []).append(k)
+    shift = [1.0] * len(rows)
+    for members in groups.values():
+        for j, k in enumerate(members):
+            shift[k] = SPREAD ** (j - (len(members) - 1) / 2)
+    for r, f in zip(rows, shift, strict=True):
         ax.scatter(
-            r["d_star"],
+            r["d_star"] * f,
             r["u_star"],
             marker=marker[r["N_Bo"]],
             s=70,
