@@ -462,13 +462,19 @@ def test_restart_equals_uninterrupted(site_foam: Runner, tracked: Path) -> None:
 @pytest.mark.parametrize(
     ("args", "named"),
     [
-        ("alphaMin=0", "Entry alphaMin = 0"),
-        ("alphaMin=1.5", "Entry alphaMin = 1.5"),
-        ("bubbleAlpha=0.4", "Entry bubbleAlpha = 0.4"),
-        ("surfaceQuantile=0", "Entry surfaceQuantile = 0"),
-        ("nSizeBins=0", "Entry nSizeBins = 0"),
-        ("sizeMax=0.5", "Entry sizeMax = 0.5"),
-        ("dp=-1", "Entry dp = -1"),
+        # the project's one range reader (strictEntries.H): the bound as
+        # enforced
+        ("alphaMin=0", "Entry 'alphaMin' = 0 in"),
+        ("alphaMin=0", "valid is alphaMin > 0 and alphaMin <= 1"),
+        ("alphaMin=1.5", "Entry 'alphaMin' = 1.5 in"),
+        (
+            "bubbleAlpha=0.4",
+            "valid is bubbleAlpha >= 0 and bubbleAlpha <= 0.3 (alphaMin)",
+        ),
+        ("surfaceQuantile=0", "valid is surfaceQuantile > 0 and surfaceQuantile <= 1"),
+        ("nSizeBins=0", "valid is nSizeBins >= 1 and nSizeBins <= 10000"),
+        ("sizeMax=0.5", "valid is sizeMax > 1 (sizeMin) and finite"),
+        ("dp=-1", "valid is dp > 0 and finite"),
         ("criterion=bogus", "Entry criterion = bogus"),
         ("alphamin=0.3", "Unknown entry 'alphamin' (did you mean 'alphaMin'?)"),
     ],
@@ -480,7 +486,7 @@ def test_input_checks(site_foam: Runner, known: Path, args: str, named: str) -> 
         log="log.bad",
         check=False,
     )
-    text = proc.stdout + proc.stderr
+    text = " ".join((proc.stdout + proc.stderr).split())
     assert proc.returncode != 0, text[-2000:]
     assert named in text, text[-2000:]
     assert "valid" in text, text[-2000:]

@@ -1,8 +1,11 @@
 /*---------------------------------------------------------------------------*\
   cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+  License GPL-3.0-or-later: GNU General Public License v3 or later (COPYING)
 \*---------------------------------------------------------------------------*/
 
 #include "agglomerates.H"
+#include "strictEntries.H"
 #include "addToRunTimeSelectionTable.H"
 #include "globalIndex.H"
 #include "syncTools.H"
@@ -81,7 +84,10 @@ Foam::scalar Foam::functionObjects::agglomerates::readDp
 {
     if (dict.found("dp"))
     {
-        return readScalarInRange(dict, "dp", 0, VSMALL, GREAT);
+        return strictEntries::readBounded
+        (
+            dict, "dp", strictEntries::bounds::finiteAbove(0)
+        );
     }
 
     IOobject io
@@ -526,14 +532,33 @@ bool Foam::functionObjects::agglomerates::read(const dictionary& dict)
     pCompressiveName_ = fieldName(dict, "pCompressive");
     readRtauEntries(dict);
 
-    alphaMin_ = readScalarInRange(dict, "alphaMin", 0.3, SMALL, 1);
-    bubbleAlpha_ = readScalarInRange(dict, "bubbleAlpha", 0.2, 0, alphaMin_);
-    surfaceQuantile_ =
-        readScalarInRange(dict, "surfaceQuantile", 0.95, SMALL, 1);
-    nSizeBins_ = readLabelInRange(dict, "nSizeBins", 40, 1, 10000);
-    sizeMin_ = readScalarInRange(dict, "sizeMin", 1, SMALL, GREAT);
-    sizeMax_ =
-        readScalarInRange(dict, "sizeMax", 1000, sizeMin_*(1 + SMALL), GREAT);
+    {
+        using namespace strictEntries;
+
+        alphaMin_ =
+            readBounded(dict, "alphaMin", 0.3, bounds(0, true, 1, false));
+        bubbleAlpha_ = dict.getOrDefault<scalar>("bubbleAlpha", 0.2);
+        checkRange
+        (
+            dict, "bubbleAlpha", bubbleAlpha_,
+            bounds(0, false, alphaMin_, false), "", " (alphaMin)"
+        );
+        surfaceQuantile_ = readBounded
+        (
+            dict, "surfaceQuantile", 0.95, bounds(0, true, 1, false)
+        );
+        nSizeBins_ = readBoundedLabel
+        (
+            dict, "nSizeBins", 40, bounds(1, false, 1e4, false)
+        );
+        sizeMin_ = readBounded(dict, "sizeMin", 1, bounds::finiteAbove(0));
+        sizeMax_ = dict.getOrDefault<scalar>("sizeMax", 1000);
+        checkRange
+        (
+            dict, "sizeMax", sizeMax_,
+            bounds(sizeMin_, true, bounds::inf(), true), " (sizeMin)"
+        );
+    }
     writeField_ = dict.lookupOrDefault<bool>("writeField", false);
     writeRegions_ = dict.lookupOrDefault<bool>("writeRegions", true);
     dp_ = readDp(dict);
