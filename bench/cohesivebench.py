@@ -65,6 +65,7 @@ STATISTICS = (
     "granularTemperatureAverage",
     "bedStatistics",
     "fluidizationRegime",
+    "agglomerates",
 )
 WARMUP_STEPS = 5
 
@@ -441,7 +442,7 @@ STEP_VARIANTS = (
     Variant("cohesive none", COHESIVE_SOLVER, "cohesiveKineticTheory", "none", False),
     Variant("cohesive Gu", COHESIVE_SOLVER, "cohesiveKineticTheory", "Gu", False),
     Variant(
-        "cohesive Gu + 5 FOs", COHESIVE_SOLVER, "cohesiveKineticTheory", "Gu", True
+        "cohesive Gu + 6 FOs", COHESIVE_SOLVER, "cohesiveKineticTheory", "Gu", True
     ),
 )
 

@@ -227,6 +227,26 @@ inline scalar readBounded
 }
 
 
+//- An optional entry of type Type within b (the default is not checked)
+template<class Type>
+inline Type readBoundedOptional
+(
+    const dictionary& dict,
+    const word& key,
+    const Type deflt,
+    const bounds& b,
+    const string& reason
+)
+{
+    Type value = deflt;
+    if (dict.readIfPresent(key, value))
+    {
+        checkRange(dict, key, value, b, "", "", reason);
+    }
+    return value;
+}
+
+
 //- An optional scalar entry within b (the default is not checked)
 inline scalar readBounded
 (
@@ -237,12 +257,7 @@ inline scalar readBounded
     const string& reason = ""
 )
 {
-    scalar value = deflt;
-    if (dict.readIfPresent(key, value))
-    {
-        checkRange(dict, key, value, b, "", "", reason);
-    }
-    return value;
+    return readBoundedOptional<scalar>(dict, key, deflt, b, reason);
 }
 
 
@@ -257,12 +272,7 @@ inline label readBoundedLabel
     const string& reason = ""
 )
 {
-    label value = deflt;
-    if (dict.readIfPresent(key, value))
-    {
-        checkRange(dict, key, value, b, "", "", reason);
-    }
-    return value;
+    return readBoundedOptional<label>(dict, key, deflt, b, reason);
 }
 
 
