@@ -443,6 +443,25 @@ def test_a_drifting_window_is_reported(tmp_path: Path) -> None:
     assert text.count("drifts over the averaging window") == 2
 
 
+def test_the_regime_map_csv_carries_the_uncertainty(tmp_path: Path) -> None:
+    """regime-map.csv, the table users compare, has each deciding average's
+    standard error, the window's largest |drift| and its start."""
+    result = analysis.CaseResult(regime="bubbling", F_Rtau_lt_1=0.5)
+    result.standard_errors = {"F_Rtau_lt_1": 0.031, "Theta_mean": 2e-6}
+    result.drifts = {"F_Rtau_lt_1": 0.4, "meanSolidsSpeed": -9.4}
+    result.window = {"start": 0.5, "end": 1.2, "nBatches": 22, "batchSize": 32}
+    point = study.Point(nbo=48.0, alpha_coh1=0.01, u_ratio=5.0)
+    record = study.point_record(point, "done", "", tmp_path / "p", result)
+    study.write_reports(tmp_path, [record], {})
+    rows = read_csv(tmp_path / "regime-map.csv")
+    row = rows[point.name]
+    assert row["F_Rtau_lt_1_stdErr"] == "0.031"
+    assert row["Theta_mean_stdErr"] == "2e-06"
+    assert row["alphaBed_stdErr"] == ""  # not measured: empty, not 0
+    assert row["max_abs_drift"] == "9.4"
+    assert row["window_start"] == "0.5"
+
+
 def test_log_times(tmp_path: Path) -> None:
     log = tmp_path / "log.x"
     log.write_text(

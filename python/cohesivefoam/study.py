@@ -806,6 +806,16 @@ CSV_COLUMNS = (
     "Theta_mean",
     "variance_axial",
     "variance_lateral",
+    # the uncertainty of the averages that decide (regime.dat, Theta.dat):
+    # batch-means standard errors, the window's largest |drift| (its halves
+    # apart in standard errors; > 3: not stationary) and its start
+    "F_Rtau_lt_1_stdErr",
+    "alphaBed_stdErr",
+    "alphaEmulsion_stdErr",
+    "meanSolidsSpeed_stdErr",
+    "Theta_mean_stdErr",
+    "max_abs_drift",
+    "window_start",
     "end_time",
     "latest_time",
     "message",
@@ -820,6 +830,11 @@ def point_record(
     record.update(status=status, message=message, case=str(case))
     if result is not None:
         record.update(result.as_dict())
+        for name, error in result.standard_errors.items():
+            record[f"{name}_stdErr"] = error
+        if result.drifts:
+            record["max_abs_drift"] = max(abs(z) for z in result.drifts.values())
+        record["window_start"] = result.window.get("start")
         if status != "done":
             # evidence of an unfinished run is kept, but is not a verdict
             record["partial_regime"] = record["regime"]
