@@ -112,3 +112,23 @@ def test_derivative_statements_name_v1912_files() -> None:
         pytest.skip(f"no OpenFOAM sources at {sdk}")
     missing = {f: p for f, p in derived.items() if not (sdk / p).is_file()}
     assert not missing, missing
+
+
+def test_ci_runs_exactly_the_readme_test_command() -> None:
+    """The README's "Two commands" section shows each command in a code
+    block of its own; the second is the test command, and .ci/run's only
+    command after changing to the checkout is exactly it."""
+    readme = (TOP / "README.md").read_text()
+    section = readme.split("## Two commands", 1)[1].split("\n## ", 1)[0]
+    blocks = re.findall(r"```sh\n(.*?)```", section, flags=re.DOTALL)
+    commands = [block.strip() for block in blocks]
+    assert commands == ["./Allrun", "./Alltest"], commands
+    ci = (TOP / ".ci/run").read_text().splitlines()
+    steps = [
+        line.strip()
+        for line in ci
+        if line.strip()
+        and not line.lstrip().startswith("#")
+        and not line.startswith(("set ", "cd "))
+    ]
+    assert steps == [commands[1]], steps
