@@ -827,6 +827,24 @@ def test_postprocess_equals_in_run(
 # Configuration errors: fatal, naming the entry
 
 
+def fatal_configuration(
+    site_foam: Runner, meshed_bed: Path, tmp_path: Path, func: str, entries: str
+) -> str:
+    """The output of a run whose function object func has the entries: it
+    must stop with a FATAL IO ERROR."""
+    case = clone(meshed_bed, tmp_path / "bad")
+    set_control(
+        case,
+        f'    {func} {{ #includeEtc "caseDicts/postProcessing/{func}" {entries} }}',
+        endTime="0.0004",
+    )
+    proc = site_foam(["twoPhaseEulerFoam"], cwd=case, log="log.run", check=False)
+    text = proc.stdout + proc.stderr
+    assert proc.returncode != 0, text[-2000:]
+    assert "FATAL IO ERROR" in text, text[-2000:]
+    return text
+
+
 @pytest.mark.parametrize(
     ("func", "entries", "named"),
     [
@@ -854,16 +872,7 @@ def test_configuration_errors(
     entries: str,
     named: str,
 ) -> None:
-    case = clone(meshed_bed, tmp_path / "bad")
-    set_control(
-        case,
-        f'    {func} {{ #includeEtc "caseDicts/postProcessing/{func}" {entries} }}',
-        endTime="0.0004",
-    )
-    proc = site_foam(["twoPhaseEulerFoam"], cwd=case, log="log.run", check=False)
-    assert proc.returncode != 0
-    text = proc.stdout + proc.stderr
-    assert "FATAL IO ERROR" in text
+    text = fatal_configuration(site_foam, meshed_bed, tmp_path, func, entries)
     assert re.search(rf"Entry '?{named}\b", text), text[-2000:]
 
 
@@ -920,15 +929,7 @@ def test_range_errors_state_the_enforced_bound(
     """Every bounded function-object entry is read by the project's one
     range reader (strictEntries.H): the error names the entry, its
     dictionary and the range as it is enforced."""
-    case = clone(meshed_bed, tmp_path / "bad")
-    set_control(
-        case,
-        f'    {func} {{ #includeEtc "caseDicts/postProcessing/{func}" {entries} }}',
-        endTime="0.0004",
-    )
-    proc = site_foam(["twoPhaseEulerFoam"], cwd=case, log="log.run", check=False)
-    assert proc.returncode != 0
-    text = " ".join((proc.stdout + proc.stderr).split())
-    assert "FATAL IO ERROR" in text
+    text = fatal_configuration(site_foam, meshed_bed, tmp_path, func, entries)
+    text = " ".join(text.split())
     assert f"system/controlDict.functions.{func}" in text, text[-2000:]
     assert valid in text, text[-2000:]

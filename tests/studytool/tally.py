@@ -189,7 +189,9 @@ def other_template_manifest(tmp: Path) -> str:
     return judge(run(tmp, "regime-map"))
 
 
-def second_tool(tmp: Path) -> str:
+def background_tool(tmp: Path, ready: str) -> tuple[subprocess.Popen[bytes], Path]:
+    """A first tool on one point, in the background, once its case holds
+    ``ready`` (or after 60 s); the case."""
     first = subprocess.Popen(
         [*TOOL, "regime-map", "--nbo", "48", "--alpha-coh1", "0.01", "--template",
          str(TEMPLATE), "--end-time", "5", "--progress", "plain"],
@@ -197,8 +199,13 @@ def second_tool(tmp: Path) -> str:
     )  # fmt: skip
     case = tmp / "regimeMap/NBo48_aCoh0.01_u5"
     t0 = time.monotonic()
-    while not (case / "fake-runs.txt").is_file() and time.monotonic() - t0 < 60:
+    while not (case / ready).exists() and time.monotonic() - t0 < 60:
         time.sleep(0.05)
+    return first, case
+
+
+def second_tool(tmp: Path) -> str:
+    first, case = background_tool(tmp, "fake-runs.txt")
     try:
         proc = run(tmp, "regime-map", "--end-time", "5")
     finally:
@@ -220,15 +227,7 @@ def running(pid: int) -> bool:
 
 
 def killed_tool(tmp: Path) -> str:
-    first = subprocess.Popen(
-        [*TOOL, "regime-map", "--nbo", "48", "--alpha-coh1", "0.01", "--template",
-         str(TEMPLATE), "--end-time", "5", "--progress", "plain"],
-        cwd=tmp, env=env(0.1), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-    )  # fmt: skip
-    case = tmp / "regimeMap/NBo48_aCoh0.01_u5"
-    t0 = time.monotonic()
-    while not (case / "0.25").is_dir() and time.monotonic() - t0 < 60:
-        time.sleep(0.05)
+    first, case = background_tool(tmp, "0.25")
     first.kill()
     first.wait(60)
     pid_file = case / "fake-pid"
