@@ -276,6 +276,25 @@ inline label readBoundedLabel
 }
 
 
+//- An optional scalar entry within b where an end of b is set by another
+//  entry (named by the notes, e.g. " (alphaMin)"): the default is checked
+//  too, since the other entry may have moved past it
+inline scalar readBoundedBy
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt,
+    const bounds& b,
+    const string& lowerNote,
+    const string& upperNote = ""
+)
+{
+    const scalar value = dict.getOrDefault<scalar>(key, deflt);
+    checkRange(dict, key, value, b, lowerNote, upperNote);
+    return value;
+}
+
+
 //- Edit distance of two keywords, case-insensitive (for "did you mean")
 inline label spellingDistance(const std::string& a, const std::string& b)
 {

@@ -537,11 +537,10 @@ bool Foam::functionObjects::agglomerates::read(const dictionary& dict)
 
         alphaMin_ =
             readBounded(dict, "alphaMin", 0.3, bounds(0, true, 1, false));
-        bubbleAlpha_ = dict.getOrDefault<scalar>("bubbleAlpha", 0.2);
-        checkRange
+        bubbleAlpha_ = readBoundedBy
         (
-            dict, "bubbleAlpha", bubbleAlpha_,
-            bounds(0, false, alphaMin_, false), "", " (alphaMin)"
+            dict, "bubbleAlpha", 0.2, bounds(0, false, alphaMin_, false),
+            "", " (alphaMin)"
         );
         surfaceQuantile_ = readBounded
         (
@@ -552,11 +551,10 @@ bool Foam::functionObjects::agglomerates::read(const dictionary& dict)
             dict, "nSizeBins", 40, bounds(1, false, 1e4, false)
         );
         sizeMin_ = readBounded(dict, "sizeMin", 1, bounds::finiteAbove(0));
-        sizeMax_ = dict.getOrDefault<scalar>("sizeMax", 1000);
-        checkRange
+        sizeMax_ = readBoundedBy
         (
-            dict, "sizeMax", sizeMax_,
-            bounds(sizeMin_, true, bounds::inf(), true), " (sizeMin)"
+            dict, "sizeMax", 1000, bounds(sizeMin_, true, bounds::inf(), true),
+            " (sizeMin)"
         );
     }
     writeField_ = dict.lookupOrDefault<bool>("writeField", false);

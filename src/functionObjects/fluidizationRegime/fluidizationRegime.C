@@ -169,11 +169,10 @@ bool Foam::functionObjects::fluidizationRegime::read(const dictionary& dict)
         readBounded(dict, "emulsionAlpha", 0.3, bounds(0, true, 1, false));
     FBubbling_ =
         readBounded(dict, "FBubbling", 0.8, bounds(0, false, 1, false));
-    FBubbleless_ = dict.getOrDefault<scalar>("FBubbleless", 0.98);
-    checkRange
+    FBubbleless_ = readBoundedBy
     (
-        dict, "FBubbleless", FBubbleless_,
-        bounds(FBubbling_, false, 1, false), " (FBubbling)"
+        dict, "FBubbleless", 0.98, bounds(FBubbling_, false, 1, false),
+        " (FBubbling)"
     );
     alphaSpreadMax_ =
         readBounded(dict, "alphaSpreadMax", 0.03, bounds(0, false, 1, false));

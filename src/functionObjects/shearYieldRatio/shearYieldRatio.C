@@ -118,11 +118,10 @@ bool Foam::functionObjects::shearYieldRatio::read(const dictionary& dict)
 
     alphaMin_ = readBounded(dict, "alphaMin", 0.05, bounds(0, false, 1, true));
     RtauMin_ = readBounded(dict, "RtauMin", 1e-4, bounds::finiteAbove(0));
-    RtauMax_ = dict.getOrDefault<scalar>("RtauMax", 1e4);
-    checkRange
+    RtauMax_ = readBoundedBy
     (
-        dict, "RtauMax", RtauMax_,
-        bounds(RtauMin_, true, bounds::inf(), true), " (RtauMin)"
+        dict, "RtauMax", 1e4, bounds(RtauMin_, true, bounds::inf(), true),
+        " (RtauMin)"
     );
 
     nBins_ = readBoundedLabel(dict, "nBins", 80, bounds(1, false, 1e5, false));
