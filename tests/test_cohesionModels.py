@@ -254,6 +254,38 @@ def test_capped_versus_unlimited(foam: Runner, case: Path) -> None:
     assert np.all(np.diff(capped["tauY"]) > 0)
 
 
+def test_yield_stress_limit_held_versus_capped(foam: Runner, case: Path) -> None:
+    """yieldStressLimit: held keeps tau_y = sigma_c f/max(eps_c - eps, delta)
+    above eps_c; capped zeroes tau_y (and so mu_coh and the dissipation) at
+    and above eps_c, like the capped pressure; both equal below eps_c."""
+    alpha = [0.3, 0.55, 0.6, 0.61, 0.62]
+    theta = [1e-4] * len(alpha)
+    gd = [1.0] * len(alpha)
+    base = "N_Bo 960; alphaCoh1 5e-2;"
+    held = evaluate(foam, case, alpha, theta, gd, coeffs=base)
+    explicit = evaluate(
+        foam, case, alpha, theta, gd, coeffs=base + " yieldStressLimit held;"
+    )
+    capped = evaluate(
+        foam, case, alpha, theta, gd, coeffs=base + " yieldStressLimit capped;"
+    )
+    assert isinstance(held, dict) and isinstance(explicit, dict)
+    assert isinstance(capped, dict)
+    for name in COLUMNS:
+        np.testing.assert_array_equal(held[name], explicit[name])  # the default
+    for i, e in enumerate(alpha):
+        assert held["tauY"][i] == pytest.approx(tau_y(e, 960), rel=1e-12)
+    # the held value at eps_c and above is sigma_c f/delta: huge, not zero
+    assert held["tauY"][2] > 1e3 * held["tauY"][1]
+    for name in ("tauY", "muCoh", "K"):
+        np.testing.assert_array_equal(capped[name][:2], held[name][:2])
+        assert np.all(capped[name][2:] == 0), name
+        assert np.all(held[name][2:] > 0), name
+    # the pressure does not depend on this switch
+    for name in ("pT", "pFC", "pCoh", "pPrime"):
+        np.testing.assert_array_equal(capped[name], held[name])
+
+
 def test_finite_at_the_limits(foam: Runner, case: Path) -> None:
     alpha = [0.0, 0.0, 0.3, 0.6, ALPHA_MAX, 1e-300]
     theta = [0.0, 1.0, 0.0, 0.0, 0.0, 0.0]
@@ -294,6 +326,7 @@ BAD_INPUTS = [
     ("N_Bo 960; gammaDotSmall -1;", "gammaDotSmall", "> 0"),
     ("N_Bo 960; lambertW newton;", "newton", "winitzki"),
     ("N_Bo 960; jammingLimit soft;", "soft", "unlimited"),
+    ("N_Bo 960; yieldStressLimit hold;", "hold", "capped"),
     ("N_Bo 960; shearStress viscous;", "viscous", "kinetic"),
 ]
 

@@ -41,6 +41,17 @@ Foam::kineticTheoryModels::cohesionModels::Gu::jammingLimitTypeNames
 });
 
 
+const Foam::Enum
+<
+    Foam::kineticTheoryModels::cohesionModels::Gu::yieldStressLimitType
+>
+Foam::kineticTheoryModels::cohesionModels::Gu::yieldStressLimitTypeNames
+({
+    { yieldStressLimitType::held, "held" },
+    { yieldStressLimitType::capped, "capped" },
+});
+
+
 const Foam::scalar
 Foam::kineticTheoryModels::cohesionModels::Gu::maxStrength = 1e15;
 
@@ -85,8 +96,8 @@ void Foam::kineticTheoryModels::cohesionModels::Gu::readCoeffs()
         {
             "N_Bo", "Fmax", "alphaCoh1", "alphaCoh2", "alphaCoh3", "aW",
             "alphaA", "alphaC", "delta", "gammaDotSmall", "fPhiCoeffs",
-            "lambertW", "jammingLimit", "shearStress", "scaleBulkViscosity",
-            "cohesiveHeating", "dissipationTerm"
+            "lambertW", "jammingLimit", "yieldStressLimit", "shearStress",
+            "scaleBulkViscosity", "cohesiveHeating", "dissipationTerm"
         },
         "cohesionModel " + typeName
     );
@@ -167,6 +178,10 @@ void Foam::kineticTheoryModels::cohesionModels::Gu::readCoeffs()
     (
         "jammingLimit", coeffs, jammingLimitType::capped
     );
+    yieldStressLimit_ = yieldStressLimitTypeNames.getOrDefault
+    (
+        "yieldStressLimit", coeffs, yieldStressLimitType::held
+    );
     shearStress_ = shearStressTypeNames.getOrDefault
     (
         "shearStress", coeffs, shearStressType::kinetic
@@ -198,15 +213,16 @@ Foam::kineticTheoryModels::cohesionModels::Gu::fPhi
 Foam::tmp<Foam::volScalarField>
 Foam::kineticTheoryModels::cohesionModels::Gu::jamFactor
 (
-    const volScalarField& alpha
+    const volScalarField& alpha,
+    const bool capped
 ) const
 {
-    if (jammingLimit_ == jammingLimitType::capped)
+    if (capped)
     {
         return pos(alphaC_ - alpha);
     }
 
-    // unlimited: a field of ones
+    // not capped: a field of ones
     return volScalarField::New
     (
         "jamFactor",
@@ -249,6 +265,7 @@ Foam::kineticTheoryModels::cohesionModels::Gu::Gu
     fPhiCoeffs_(Zero),
     lambertW_(lambertW::method::winitzki),
     jammingLimit_(jammingLimitType::capped),
+    yieldStressLimit_(yieldStressLimitType::held),
     shearStress_(shearStressType::kinetic),
     scaleBulkViscosity_(false),
     cohesiveHeating_(false),
@@ -285,7 +302,18 @@ Foam::kineticTheoryModels::cohesionModels::Gu::tauYield
     const volScalarField& sigmaC
 ) const
 {
-    return sigmaC*max(fPhi(alpha), scalar(0))/distanceToJam(alpha);
+    const volScalarField tauY
+    (
+        "tauY",
+        sigmaC*max(fPhi(alpha), scalar(0))/distanceToJam(alpha)
+    );
+
+    if (yieldStressLimit_ == yieldStressLimitType::capped)
+    {
+        return tauY*jamFactor(alpha, true);
+    }
+
+    return tmp<volScalarField>::New(tauY);
 }
 
 
@@ -325,7 +353,8 @@ Foam::kineticTheoryModels::cohesionModels::Gu::pTensile
     const volScalarField& sigmaC
 ) const
 {
-    return (-alphaCoh1_)*sigmaC*sqr(alpha)*jamFactor(alpha);
+    return
+        (-alphaCoh1_)*sigmaC*sqr(alpha)*jamFactor(alpha, pressureCapped());
 }
 
 
@@ -339,7 +368,7 @@ Foam::kineticTheoryModels::cohesionModels::Gu::pForceChain
     return
         alphaCoh2_*sigmaC*sqr(max(alpha - alphaA_, scalar(0)))
        /distanceToJam(alpha)
-       *jamFactor(alpha);
+       *jamFactor(alpha, pressureCapped());
 }
 
 
@@ -366,7 +395,7 @@ Foam::kineticTheoryModels::cohesionModels::Gu::pressurePrime
           - 2*alphaCoh1_*alpha
           + alphaCoh2_*q*(2 + free*q)
         )
-       *jamFactor(alpha);
+       *jamFactor(alpha, pressureCapped());
 }
 
 

@@ -29,6 +29,10 @@ Description
     \f[
         tau_y = sigma_c max(f_\phi(eps_s), 0)/max(eps_c - eps_s, delta)
     \f]
+    yieldStressLimit held (default): the formula above everywhere (tau_y
+    rises to sigma_c f_phi/delta at eps_c and stays there); capped:
+    tau_y = 0 for eps_s >= eps_c, as the capped p_coh (unsettled, issue 13:
+    the study states the cap for the pressure only).
 
     Agitation ratio and Lambert-W weakening (Foam::lambertW):
     \f[
@@ -92,6 +96,7 @@ Usage
             fPhiCoeffs      (5e-4 4.8e-3 -2.15e-2 2.49e-2);
             lambertW        winitzki; // winitzki | exact
             jammingLimit    capped;   // capped | unlimited
+            yieldStressLimit held;    // held | capped (tau_y above eps_c)
             shearStress     kinetic;  // kinetic | total  (diagnostic R_tau)
             scaleBulkViscosity off;   // scale Lun's bulk viscosity too
             cohesiveHeating off;      // cohesive shear stress heats Theta
@@ -152,6 +157,18 @@ public:
 
     static const Enum<jammingLimitType> jammingLimitTypeNames;
 
+    //- Treatment of the yield stress at and above eps_c (unsettled: the
+    //  study states the cap for the pressure only, issue 13)
+    enum class yieldStressLimitType
+    {
+        held,       //!< formula kept, eps_c - eps_s bounded by delta
+                    //   (default: tau_y keeps rising to sigma_c f/delta)
+        capped      //!< tau_y = 0 for eps_s >= eps_c, like the capped
+                    //   pressure (friction alone carries the jammed bed)
+    };
+
+    static const Enum<yieldStressLimitType> yieldStressLimitTypeNames;
+
     //- Upper bound of N_Bo and of Fmax [N] (numerical: sigma_c and the
     //  closures stay finite; no powder comes near it)
     static const scalar maxStrength;
@@ -181,6 +198,7 @@ private:
         FixedList<scalar, 4> fPhiCoeffs_;
         lambertW::method lambertW_;
         jammingLimitType jammingLimit_;
+        yieldStressLimitType yieldStressLimit_;
         shearStressType shearStress_;
         bool scaleBulkViscosity_;
         bool cohesiveHeating_;
@@ -199,8 +217,19 @@ private:
         //- f_phi(eps_s)
         tmp<volScalarField> fPhi(const volScalarField& alpha) const;
 
-        //- 1 below eps_c when capped, 1 everywhere when unlimited
-        tmp<volScalarField> jamFactor(const volScalarField& alpha) const;
+        //- 1 below eps_c and 0 at and above it when capped, 1 everywhere
+        //  otherwise
+        tmp<volScalarField> jamFactor
+        (
+            const volScalarField& alpha,
+            const bool capped
+        ) const;
+
+        //- Whether p_coh (and pPrime) vanish at and above eps_c
+        bool pressureCapped() const
+        {
+            return jammingLimit_ == jammingLimitType::capped;
+        }
 
         //- max(eps_c - eps_s, delta)
         tmp<volScalarField> distanceToJam(const volScalarField& alpha) const;
