@@ -204,6 +204,32 @@ def test_liBed2D(foam: Runner, tutorials: Path) -> None:
     assert not (case / "constant/polyMesh").exists()
 
 
+def test_liBed2D_wall_and_drag_options(foam: Runner, tutorials: Path) -> None:
+    """-specularity and -drag (issue 13's switches of the case) reach the
+    particle wall conditions and the drag law the solver selects; without
+    them the case keeps its defaults (0.01, SyamlalOBrien)."""
+    case = tutorials / "liBed2D"
+    allrun(
+        foam,
+        case,
+        *("-endTime", SHORT, "-writeInterval", SHORT),
+        *("-specularity", "0.5", "-drag", "GidaspowErgunWenYu"),
+    )
+    assert_solver_finished(case, SHORT)
+    end = latest_time(case)
+    for name in ("U.particles", "Theta.particles"):
+        wall = FoamFieldFile(end / name).boundary_field["walls"]
+        value = wall["specularityCoefficient"]
+        # v1912 writes it back as a dimensioned scalar
+        assert float(np.ravel(getattr(value, "value", value))[-1]) == 0.5, name
+    log = (case / "log.cohesiveTwoPhaseEulerFoam").read_text()
+    assert "Selecting dragModel for (particles in air): GidaspowErgunWenYu" in log
+
+    defaults = FoamFile(case / "constant/cohesionParameters")
+    assert defaults["specularity"] == 0.01
+    assert defaults["dragModel"] == "SyamlalOBrien"
+
+
 def test_liBed2D_fine_mesh_is_the_studys(foam: Runner, tutorials: Path) -> None:
     """-fine selects the 0.6 mm (4 d_p) mesh of the study: 85 x 217 cells."""
     case = tutorials / "liBed2D"
