@@ -168,7 +168,16 @@ def diameter_points(
         umf = float(f"{umf_for(dp, m):.12g}")
         for p in points:
             nbo = nbo_fixed_force(p.nbo, dp, m) if fixed_force else p.nbo
-            out.append(Point(float(f"{nbo:.12g}"), p.alpha_coh1, p.u_ratio, dp, umf))
+            out.append(
+                Point(
+                    float(f"{nbo:.12g}"),
+                    p.alpha_coh1,
+                    p.u_ratio,
+                    dp,
+                    umf,
+                    p.settings,
+                )
+            )
     return out
 
 

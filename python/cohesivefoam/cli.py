@@ -15,6 +15,7 @@ import os
 import sys
 from pathlib import Path
 
+from cohesivefoam import switches
 from cohesivefoam.runner import MIN_CELLS_PER_RANK
 from cohesivefoam.study import (
     DEFAULT_ENTRIES,
@@ -22,6 +23,7 @@ from cohesivefoam.study import (
     PARAMETERS_FILE,
     StudyError,
 )
+from cohesivefoam.switches import KNOWN as KNOWN_SWITCHES
 
 
 def _values(text: str) -> list[float]:
@@ -87,6 +89,19 @@ def _regime_map_parser(sub: argparse._SubParsersAction) -> None:
         action="store_true",
         help="with --dp: keep the cohesive force F_coh,max of the template's "
         "diameter (N_Bo scales with d_p^-3) instead of N_Bo",
+    )
+    p.add_argument(
+        "--switch",
+        dest="switches",
+        action="append",
+        default=[],
+        metavar="NAME=V1,V2",
+        help="also sweep a model switch (repeatable: the product of all): a "
+        "known reading by name, "
+        + ", ".join(KNOWN_SWITCHES)
+        + ", or any entry as FILE:KEY/KEY=V1,V2 (e.g. "
+        "constant/turbulenceProperties.particles:RAS/kineticTheoryCoeffs/maxNut"
+        "=1000,1); each point's name and the switches column say its values",
     )
     p.add_argument(
         "--template",
@@ -198,7 +213,12 @@ def _run_regime_map(args: argparse.Namespace) -> int:
     names = tuple(n.strip() for n in args.entry_names.split(","))
     if len(names) != 3 or not all(names):
         raise StudyError(f"--entry-names needs three names, got {args.entry_names!r}")
-    points = make_points(args.nbo, args.alpha_coh1, args.u_ratio)
+    try:
+        variants = switches.combinations(args.switches)
+        switches.check_template(args.template, variants, args.parameters_file)
+    except switches.SwitchError as err:
+        raise StudyError(str(err)) from None
+    points = make_points(args.nbo, args.alpha_coh1, args.u_ratio, variants)
     if args.fixed_cohesion_force and args.dp is None:
         raise StudyError("--fixed-cohesion-force needs --dp")
     if args.dp is not None:

@@ -147,19 +147,30 @@ def log_axis_with_zero(
 # Figures
 
 
+def switches_of(record: dict[str, Any]) -> str:
+    """The record's model switches, ``a=x; b=y`` ("" for the template's)."""
+    return str(record.get("switches") or "")
+
+
 def regime_map_figure(records: list[dict[str, Any]]) -> Figure:
-    """One panel per u/u_mf: N_Bo (x) and alpha_coh,1 (y), marker per regime."""
-    u_values = sorted({float(r["uByUmf"]) for r in records}) or [math.nan]
-    fig = Figure(figsize=(6.0 * len(u_values) + 2.5, 4.6), layout="constrained")
-    axes = fig.subplots(1, len(u_values), squeeze=False)[0]
+    """One panel per u/u_mf and model-switch variant: N_Bo (x) and
+    alpha_coh,1 (y), marker per regime."""
+    panels = sorted({(float(r["uByUmf"]), switches_of(r)) for r in records}) or [
+        (math.nan, "")
+    ]
+    fig = Figure(figsize=(6.0 * len(panels) + 2.5, 4.6), layout="constrained")
+    axes = fig.subplots(1, len(panels), squeeze=False)[0]
     nbo_all = [float(r["N_Bo"]) for r in records]
     alpha_all = [float(r["alphaCoh1"]) for r in records]
     shown: set[str] = set()
-    for ax, u in zip(axes, u_values, strict=True):
+    for ax, (u, variant) in zip(axes, panels, strict=True):
         x0 = log_axis_with_zero(ax, "x", nbo_all or [1.0], LABEL_NBO)
         y0 = log_axis_with_zero(ax, "y", alpha_all or [1.0], LABEL_ALPHA)
-        ax.set_title(f"{LABEL_U} = {format_value(u)}")
-        for r in (r for r in records if float(r["uByUmf"]) == u):
+        title = f"{LABEL_U} = {format_value(u)}"
+        ax.set_title(f"{title}\n{variant}" if variant else title, fontsize=9)
+        for r in (
+            r for r in records if float(r["uByUmf"]) == u and switches_of(r) == variant
+        ):
             key = marker_key(r)
             shown.add(key)
             marker, colour, _ = STYLE[key]
@@ -255,13 +266,17 @@ def _trend_panels(
         (ax_n, "N_Bo", x0, "alphaCoh1", r"$\alpha_\mathrm{coh,1}$"),
         (ax_a, "alphaCoh1", a0, "N_Bo", r"$N_\mathrm{Bo}$"),
     ):
-        groups = sorted({(float(r[other]), float(r["uByUmf"])) for r in records})
-        for gv, u in groups:
+        groups = sorted(
+            {(float(r[other]), float(r["uByUmf"]), switches_of(r)) for r in records}
+        )
+        for gv, u, variant in groups:
             members = sorted(
                 (
                     r
                     for r in records
-                    if float(r[other]) == gv and float(r["uByUmf"]) == u
+                    if float(r[other]) == gv
+                    and float(r["uByUmf"]) == u
+                    and switches_of(r) == variant
                 ),
                 key=lambda r: float(r[xkey]),
             )
@@ -273,6 +288,8 @@ def _trend_panels(
                 label = (
                     f"{other_tex} = {format_value(gv)}, {LABEL_U} = {format_value(u)}"
                 )
+                if variant:
+                    label = f"{label}, {variant}"
                 if what:
                     label = f"{what}, {label}"
                 ax.plot([p[0] for p in pts], [p[1] for p in pts], style, label=label)

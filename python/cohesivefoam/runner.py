@@ -50,7 +50,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, TextIO
 
-from cohesivefoam import outputs, procs, repository_root, study
+from cohesivefoam import outputs, procs, repository_root, study, switches
 from cohesivefoam.analysis import analyse_case
 from cohesivefoam.regimes import Thresholds
 from cohesivefoam.study import Manifest, Point, StudyError
@@ -86,6 +86,9 @@ class StudySettings:
             "N_Bo": sorted({p.nbo for p in self.points}),
             "alphaCoh1": sorted({p.alpha_coh1 for p in self.points}),
             "uByUmf": sorted({p.u_ratio for p in self.points}),
+            "switches": sorted(
+                {switches.label(p.settings) for p in self.points} - {""}
+            ),
             "thresholds": self.thresholds.as_dict(),
         }
 

@@ -37,7 +37,7 @@ from typing import Any
 
 from foamlib import FoamCase, FoamFile
 
-from cohesivefoam import outputs, repository_root
+from cohesivefoam import outputs, repository_root, switches
 from cohesivefoam.analysis import CaseResult
 
 #: The template's include file with the cohesive parameters, and its entries.
@@ -149,6 +149,9 @@ class Point:
     #: particle diameter [m] and its u_mf [m/s]; None: the template's
     dp: float | None = None
     umf: float | None = None
+    #: model switches at their values (cohesivefoam.switches); (): the
+    #: template's readings
+    settings: tuple[switches.Setting, ...] = ()
 
     @property
     def name(self) -> str:
@@ -156,6 +159,7 @@ class Point:
         return (
             f"NBo{format_value(self.nbo)}_aCoh{format_value(self.alpha_coh1)}"
             f"_u{format_value(self.u_ratio)}{dp}"
+            f"{switches.name_suffix(self.settings)}"
         )
 
     def entries(
@@ -164,10 +168,17 @@ class Point:
         """The point's dictionary entries (names: N_Bo, alpha_coh,1, u/u_mf)."""
         return dict(zip(names, (self.nbo, self.alpha_coh1, self.u_ratio), strict=True))
 
-    def as_dict(self) -> dict[str, float]:
-        out = {"N_Bo": self.nbo, "alphaCoh1": self.alpha_coh1, "uByUmf": self.u_ratio}
+    def as_dict(self) -> dict[str, Any]:
+        out: dict[str, Any] = {
+            "N_Bo": self.nbo,
+            "alphaCoh1": self.alpha_coh1,
+            "uByUmf": self.u_ratio,
+        }
         if self.dp is not None and self.umf is not None:
             out.update(d_p=self.dp, umf=self.umf)
+        if self.settings:
+            out["switches"] = switches.label(self.settings)
+            out["switch_entries"] = [s.as_dict() for s in self.settings]
         return out
 
     @classmethod
@@ -180,11 +191,17 @@ class Point:
             float(values["uByUmf"]),
             None if dp is None else float(dp),
             None if umf is None else float(umf),
+            tuple(
+                switches.Setting.from_dict(s) for s in values.get("switch_entries", [])
+            ),
         )
 
 
 def make_points(
-    nbo: Sequence[float], alpha_coh1: Sequence[float], u_ratio: Sequence[float]
+    nbo: Sequence[float],
+    alpha_coh1: Sequence[float],
+    u_ratio: Sequence[float],
+    variants: Sequence[tuple[switches.Setting, ...]] = ((),),
 ) -> list[Point]:
     for label, values in (
         ("N_Bo", nbo),
@@ -195,7 +212,10 @@ def make_points(
             raise StudyError(f"no {label} values")
         if any(v < 0 for v in values):
             raise StudyError(f"{label} must be >= 0, got {list(values)}")
-    points = [Point(*p) for p in itertools.product(nbo, alpha_coh1, u_ratio)]
+    points = [
+        Point(n, a, u, settings=v)
+        for n, a, u, v in itertools.product(nbo, alpha_coh1, u_ratio, variants)
+    ]
     seen: dict[str, Point] = {}
     for p in points:
         other = seen.setdefault(p.name, p)
@@ -395,6 +415,12 @@ def clone_point(
         set_diameter(_private_copy(dst, PHASE_PROPERTIES), point.dp)
     set_entries(params, wanted)
     check_point_entries(params, point, entry_names, dst)
+    for setting in point.settings:
+        rel_file = switches.resolve_file(setting, rel)
+        try:
+            switches.apply(_private_copy(dst, rel_file), setting)
+        except switches.SwitchError as err:
+            raise StudyError(str(err)) from None
     set_control(dst, start_from="startTime", end=end)
 
 
@@ -794,6 +820,7 @@ CSV_COLUMNS = (
     "N_Bo",
     "alphaCoh1",
     "uByUmf",
+    "switches",
     "status",
     "regime",
     "regime_source",

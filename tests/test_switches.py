@@ -1,0 +1,210 @@
+"""Model switches as a dimension of a study (cohesivefoam.switches; issue 13):
+parsing and checking before anything is written, the product of several
+switches, the values reaching each point's dictionaries, the names and the
+regime-map.csv column, resume and plots; the fake solver of
+tests/studytool runs the points."""
+
+from __future__ import annotations
+
+import csv
+import json
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+from foamlib import FoamFile
+from test_studytool import COHESIVEFOAM, TEMPLATE, one_line_error, regime_map
+
+from cohesivefoam import switches
+from cohesivefoam.study import Point, make_points
+from conftest import TOP
+
+TURBULENCE = """\
+FoamFile { version 2.0; format ascii; class dictionary; object
+turbulenceProperties.particles; }
+simulationType RAS;
+RAS
+{
+    RASModel cohesiveKineticTheory;
+    kineticTheoryCoeffs
+    {
+        maxNut 1000;
+        cohesionModel Gu;
+        GuCoeffs
+        {
+            N_Bo 960;
+            dissipationTerm sink;
+        }
+    }
+}
+"""
+
+
+@pytest.fixture()
+def template(tmp_path: Path) -> Path:
+    """The fake bed with a model dictionary and the case's switch entries."""
+    tpl = tmp_path / "tpl"
+    shutil.copytree(TEMPLATE, tpl)
+    (tpl / "constant/turbulenceProperties.particles").write_text(TURBULENCE)
+    params = tpl / "constant/cohesionParameters"
+    params.write_text(
+        params.read_text() + "specularity 0.01;\ndragModel   SyamlalOBrien;\n"
+    )
+    return tpl
+
+
+def test_known_switches_check_their_values() -> None:
+    assert [s.value for s in switches.parse_switch("dissipationTerm=sink,source")] == [
+        "sink",
+        "source",
+    ]
+    spec = switches.parse_switch("specularity=0.5,1e-3,0.5")
+    assert [s.value for s in spec] == [0.5, 1e-3]  # numbers, duplicates dropped
+    for bad, words in (
+        ("dissipationTerm=sinks", ["'sinks'", "sink, source, off"]),
+        ("specularity=2", ["'2'", "[0, 1]"]),
+        ("specularity=nan", ["'nan'"]),
+        ("dragModel=Syamlal", ["SyamlalOBrien", "GidaspowErgunWenYu"]),
+        ("heating=on", ["unknown switch 'heating'", "cohesiveHeating"]),
+        ("cohesiveHeating", ["NAME=V1,V2"]),
+        ("cohesiveHeating=", ["NAME=V1,V2"]),
+        ("cohesiveHeating=on;off", ["letters, digits"]),
+        ("/etc/passwd:x=1", ["inside the template"]),
+        ("../other:x=1", ["inside the template"]),
+    ):
+        with pytest.raises(switches.SwitchError) as err:
+            switches.parse_switch(bad)
+        for word in words:
+            assert word in str(err.value), (bad, str(err.value))
+
+
+def test_product_of_switches_and_names() -> None:
+    variants = switches.combinations(
+        ["cohesiveHeating=off,on", "dissipationTerm=sink,source,off"]
+    )
+    assert len(variants) == 6
+    assert switches.combinations([]) == [()]
+    with pytest.raises(switches.SwitchError, match="given twice"):
+        switches.combinations(["cohesiveHeating=on", "cohesiveHeating=off"])
+    points = make_points([48.0, 3840.0], [0.01], [5.0], variants)
+    assert len(points) == 12
+    names = {p.name for p in points}
+    assert len(names) == 12
+    assert "NBo48_aCoh0.01_u5_cohesiveHeating-on_dissipationTerm-source" in names
+    # a point without switches keeps the name it always had
+    assert make_points([48.0], [0.01], [5.0])[0].name == "NBo48_aCoh0.01_u5"
+
+
+def test_points_round_trip_through_the_manifest() -> None:
+    (variant,) = switches.combinations(
+        [
+            "specularity=0.5",
+            "constant/turbulenceProperties.particles:RAS/kineticTheoryCoeffs/maxNut=1",
+        ]
+    )
+    point = Point(3840.0, 0.01, 5.0, settings=variant)
+    data = json.loads(json.dumps(point.as_dict()))
+    assert data["switches"] == "specularity=0.5; maxNut=1"
+    assert Point.from_dict(data) == point
+
+
+def test_drag_laws_are_the_tutorials() -> None:
+    text = (TOP / "tutorials/cohesiveFluidisedBed/common/RunFunctions").read_text()
+    match = re.search(r'^dragLaws="([^"]*)"', text, re.MULTILINE)
+    assert match, "dragLaws not found in common/RunFunctions"
+    assert tuple(match.group(1).split()) == switches.DRAG_LAWS
+
+
+def test_a_switch_study_sets_every_points_entries(
+    tmp_path: Path, template: Path
+) -> None:
+    proc = regime_map(
+        tmp_path,
+        *("--switch", "dissipationTerm=sink,source"),
+        *("--switch", "specularity=0.01,0.5"),
+        *("--switch", "cohesiveHeating=on"),  # absent from GuCoeffs: added
+        *("--end-time", "0.3", "--average-from", "0.1"),
+        template=template,
+    )
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    study_dir = tmp_path / "regimeMap"
+    with (study_dir / "regime-map.csv").open() as f:
+        rows = {r["name"]: r for r in csv.DictReader(f)}
+    assert len(rows) == 4
+    gu = ("RAS", "kineticTheoryCoeffs", "GuCoeffs")
+    for term in ("sink", "source"):
+        for spec in ("0.01", "0.5"):
+            name = (
+                f"NBo48_aCoh0.01_u5_dissipationTerm-{term}"
+                f"_specularity-{spec}_cohesiveHeating-on"
+            )
+            assert rows[name]["status"] == "done", rows[name]
+            assert rows[name]["switches"] == (
+                f"dissipationTerm={term}; specularity={spec}; cohesiveHeating=on"
+            )
+            case = study_dir / name
+            turb = FoamFile(case / "constant/turbulenceProperties.particles")
+            assert turb[(*gu, "dissipationTerm")] == term
+            assert turb[(*gu, "cohesiveHeating")] is True
+            params = FoamFile(case / "constant/cohesionParameters")
+            assert params["specularity"] == float(spec)
+            assert params["N_Bo"] == 48
+    # the template is never written
+    assert (template / "constant/turbulenceProperties.particles").read_text() == (
+        TURBULENCE
+    )
+    settings = json.loads((study_dir / "regime-map.json").read_text())["settings"]
+    assert len(settings["switches"]) == 4
+    # resumed: the same command finds every point done
+    again = regime_map(
+        tmp_path,
+        *("--switch", "dissipationTerm=sink,source"),
+        *("--switch", "specularity=0.01,0.5"),
+        *("--switch", "cohesiveHeating=on"),
+        *("--end-time", "0.3", "--average-from", "0.1"),
+        template=template,
+    )
+    assert again.returncode == 0, again.stdout + again.stderr
+    assert "4 points: 4 done" in again.stdout, again.stdout
+    # one panel per variant in the regime map
+    plot = subprocess.run(
+        [str(COHESIVEFOAM), "plot", "regimeMap"],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert plot.returncode == 0, plot.stderr
+    assert (study_dir / "plots/regime-map.png").stat().st_size > 1000
+
+
+@pytest.mark.parametrize(
+    ("args", "words"),
+    [
+        (["--switch", "dissipationTerm=sinks"], ["sinks", "sink, source, off"]),
+        (["--switch", "specularity=-1"], ["specularity", "[0, 1]"]),
+        (["--switch", "nothing=1"], ["unknown switch 'nothing'"]),
+        (
+            ["--switch", "constant/cohesionParameters:nope=1,2"],
+            ["cohesionParameters has no entry nope"],
+        ),
+        (
+            ["--switch", "constant/missing:a=1"],
+            ["the template has no constant/missing"],
+        ),
+    ],
+)
+def test_bad_switches_are_refused_before_anything_is_written(
+    tmp_path: Path, template: Path, args: list[str], words: list[str]
+) -> None:
+    one_line_error(regime_map(tmp_path, *args, template=template), *words)
+    assert not (tmp_path / "regimeMap").exists()
+
+
+def test_a_known_switch_needs_its_dictionary(tmp_path: Path) -> None:
+    """The fake bed has no turbulenceProperties.particles: refused."""
+    proc = regime_map(tmp_path, "--switch", "yieldStressLimit=capped")
+    one_line_error(proc, "turbulenceProperties.particles")
+    assert not (tmp_path / "regimeMap").exists()
