@@ -41,6 +41,8 @@ RAS
 }
 """
 
+MAX_NUT = "constant/turbulenceProperties.particles:RAS/kineticTheoryCoeffs/maxNut"
+
 
 @pytest.fixture()
 def template(tmp_path: Path) -> Path:
@@ -125,6 +127,7 @@ def test_a_switch_study_sets_every_points_entries(
         *("--switch", "dissipationTerm=sink,source"),
         *("--switch", "specularity=0.01,0.5"),
         *("--switch", "cohesiveHeating=on"),  # absent from GuCoeffs: added
+        *("--switch", f"{MAX_NUT}=1e-2"),  # any entry; a number stays one
         *("--end-time", "0.3", "--average-from", "0.1"),
         template=template,
     )
@@ -138,16 +141,18 @@ def test_a_switch_study_sets_every_points_entries(
         for spec in ("0.01", "0.5"):
             name = (
                 f"NBo48_aCoh0.01_u5_dissipationTerm-{term}"
-                f"_specularity-{spec}_cohesiveHeating-on"
+                f"_specularity-{spec}_cohesiveHeating-on_maxNut-0.01"
             )
             assert rows[name]["status"] == "done", rows[name]
             assert rows[name]["switches"] == (
-                f"dissipationTerm={term}; specularity={spec}; cohesiveHeating=on"
+                f"dissipationTerm={term}; specularity={spec}; cohesiveHeating=on;"
+                " maxNut=0.01"
             )
             case = study_dir / name
             turb = FoamFile(case / "constant/turbulenceProperties.particles")
             assert turb[(*gu, "dissipationTerm")] == term
             assert turb[(*gu, "cohesiveHeating")] is True
+            assert turb[("RAS", "kineticTheoryCoeffs", "maxNut")] == 1e-2
             params = FoamFile(case / "constant/cohesionParameters")
             assert params["specularity"] == float(spec)
             assert params["N_Bo"] == 48
@@ -163,6 +168,7 @@ def test_a_switch_study_sets_every_points_entries(
         *("--switch", "dissipationTerm=sink,source"),
         *("--switch", "specularity=0.01,0.5"),
         *("--switch", "cohesiveHeating=on"),
+        *("--switch", f"{MAX_NUT}=1e-2"),
         *("--end-time", "0.3", "--average-from", "0.1"),
         template=template,
     )

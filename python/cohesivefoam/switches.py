@@ -88,6 +88,15 @@ class Switch:
                 f"--switch {self.name}: {value!r} is not one of "
                 + ", ".join(self.choices)
             )
+        if self.choices is None:
+            # any entry: a value that reads as a number is written as one
+            # (foamlib refuses a string that would read back as a number)
+            try:
+                number = float(value)
+            except ValueError:
+                return value
+            if math.isfinite(number):
+                return number
         return value
 
 
