@@ -367,6 +367,45 @@ def test_stages_fail_in_one_line_and_resume(tmp_path: Path) -> None:
     assert states["verify"] == "missing"
 
 
+def test_a_killed_build_keeps_the_time_it_spent(tmp_path: Path) -> None:
+    """A build killed outright (SIGKILL: a session that ends runs no trap)
+    in the middle of a stage: the next run counts that run's time and
+    units too (its checkpoint), so build-times.tsv says what the stage
+    really cost."""
+    cache = tmp_path / "cache"
+    env = {"COHESIVEFOAM_CACHE": str(cache)}
+    if not stage_states(setup("--check", env=env).stdout)["packages"] == "done":
+        pytest.skip("build packages missing: the stage test would install them")
+    tree = stub_cache(cache)
+    (tree / "slow-on").write_text("src/fvConstraints\n")
+    proc = subprocess.Popen(
+        [str(TOP / "etc/setup"), "--platform", "openfoam-12"],
+        env={**os.environ, **env},
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        start_new_session=True,
+    )
+    assert proc.stdout is not None
+    for line in proc.stdout:
+        if "stage 8/12 fvSupport: [4/11] src/fvConstraints" in line:
+            break
+    else:
+        pytest.fail("the build never reached the slow directory")
+    os.killpg(proc.pid, 9)
+    proc.wait(timeout=30)
+    proc.stdout.close()
+    (tree / "slow-on").unlink()
+
+    setup(env=env)  # completes the stages (and fails in verify: a stub)
+    table = times_table(cache)
+    # fvSupport: 3 directories in the killed run, the other 8 in this one
+    assert table["fvSupport"]["runs"] == "2", table["fvSupport"]
+    assert table["fvSupport"]["units"] == "11", table["fvSupport"]
+    assert table["transport"]["runs"] == "1"  # completed before the kill
+    assert not list((cache / "openfoam-12/times").glob("*.run.*"))
+
+
 def test_second_build_at_once_is_refused(tmp_path: Path) -> None:
     cache = tmp_path / "cache"
     env = {"COHESIVEFOAM_CACHE": str(cache)}
