@@ -511,7 +511,7 @@ def test_missing_particle_diameter(site_foam: Runner, known: Path) -> None:
 
 
 def test_outline_segments_follow_the_cell_edges() -> None:
-    from cohesivefoam import pictures
+    from cohesivefoam import case_pictures as pictures
 
     iy, ix = np.divmod(np.arange(16), 4)
     grid = pictures.make_grid(np.c_[(ix + 0.5) * DX, (iy + 0.5) * DX, np.zeros(16)])
@@ -528,7 +528,7 @@ def test_outline_segments_follow_the_cell_edges() -> None:
 
 
 def test_pictures_of_the_agglomerates(site_foam: Runner, known: Path) -> None:
-    from cohesivefoam import pictures
+    from cohesivefoam import case_pictures as pictures
 
     case = clone(known, known.parent / "pictures")
     shutil.rmtree(case / "postProcessing", ignore_errors=True)

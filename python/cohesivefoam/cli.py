@@ -329,7 +329,7 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "regime-map":
             return _run_regime_map(args)
         if args.command == "plot":
-            from cohesivefoam.plots import make_plots
+            from cohesivefoam.study_plots import make_plots
 
             figures = make_plots(args.study_dir)
             for name in figures:
@@ -357,7 +357,7 @@ def main(argv: list[str] | None = None) -> int:
             print(format_summary(summary_lines(args.case, args.average_from)))
             return 0
         if args.command == "pictures":
-            from cohesivefoam.pictures import PicturesError, make_pictures
+            from cohesivefoam.case_pictures import PicturesError, make_pictures
 
             if args.out is not None:
                 _check_out_dir(args.out)

@@ -182,7 +182,8 @@ def _start_time_dirs(directory: Path) -> list[tuple[float, Path]]:
     if not directory.is_dir():
         return found
     for p in directory.iterdir():
-        if p.is_dir() and _is_number(p.name):
+        # finite only: a directory named 'nan' or 'inf' is no time
+        if p.is_dir() and _is_number(p.name) and math.isfinite(float(p.name)):
             found.append((float(p.name), p))
     return sorted(found)
 

@@ -30,6 +30,21 @@ requested end time is cut there).
 Cores: points run concurrently, or each on several MPI ranks (METIS), as
 :func:`choose_layout` decides from the points, the cores and the mesh; the
 choice is printed, ``--ranks-per-point N`` overrides it.
+
+Why not foamlib's runners (checked against foamlib 1.7, whose cases, files
+and cloning the study does use): ``AsyncFoamCase.run()`` starts a case by
+its own rules (an ``Allrun``, else blockMesh, ``0.orig``, decomposePar and
+the application) with a CPU semaphore per process, and
+``AsyncSlurmFoamCase`` wraps the same commands in ``salloc``/``srun`` (or
+runs them locally with ``fallback``).  A study needs what they do not
+keep: the process group and start time of every command it starts, so
+that a rerun after the tool itself was killed can end the solvers it left
+(:mod:`cohesivefoam.procs`) instead of starting a second solver in the
+same case; a resume from the newest *complete* time with the incomplete
+ones set aside and a new log per resume (``log.<app>.resume-<k>``); the
+ranks per point chosen from the mesh, not only from the CPUs; and batch
+jobs submitted with ``sbatch`` that outlive the tool, with a clear error
+instead of a local fallback when Slurm is absent.
 """
 
 from __future__ import annotations

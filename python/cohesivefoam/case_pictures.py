@@ -26,7 +26,6 @@ The maps assume a 2D case (one cell deep, x across, y up).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -58,21 +57,6 @@ class PicturesError(RuntimeError):
 
 # ---------------------------------------------------------------------------
 # Reading the case
-
-
-def time_dirs(case: Path) -> list[tuple[float, Path]]:
-    """The time directories of a case (numeric names), sorted by time."""
-    found: list[tuple[float, Path]] = []
-    for p in case.iterdir():
-        if not p.is_dir():
-            continue
-        try:
-            t = float(p.name)
-        except ValueError:
-            continue
-        if math.isfinite(t):
-            found.append((t, p))
-    return sorted(found)
 
 
 def read_field(path: Path, n_cells: int) -> FloatArray:
@@ -125,7 +109,7 @@ def _polymesh_centres(case: Path) -> FloatArray:
 
 def cell_centres(case: Path) -> FloatArray:
     """The C field of the latest time that has one, else computed."""
-    for _, directory in reversed(time_dirs(case)):
+    for _, directory in reversed(outputs.time_dirs(case)):
         if (directory / "C").is_file():
             c = np.asarray(FoamFile(directory / "C")["internalField"], dtype=float)
             if c.ndim == 2 and c.shape[1] == 3:
@@ -322,7 +306,7 @@ class CaseData:
 def load_case(case: Path) -> CaseData:
     if not (case / "system" / "controlDict").is_file():
         raise PicturesError(f"{case} is not an OpenFOAM case (no system/controlDict)")
-    times = time_dirs(case)
+    times = outputs.time_dirs(case)
     if not times:
         raise PicturesError(f"{case}: no time directory")
     return CaseData(case, make_grid(cell_centres(case)), times, case_parameters(case))

@@ -1,24 +1,19 @@
-"""The main job (top-level ./Allrun) and its pictures (cohesivefoam.pictures).
-
-The slow test runs the whole job on a very short window into a temporary run
-directory; the fast ones draw the pictures of small synthetic cases whose
-fields are known, so that what the pictures compute can be checked.
+"""The pictures of one case (cohesivefoam.case_pictures), drawn from small
+synthetic cases whose fields are known, so that what the pictures compute
+can be checked.  The main job that draws them: test_main_job.py.
 """
 
 from __future__ import annotations
 
-import os
-import subprocess
-import time
 from pathlib import Path
 
 import matplotlib.image
 import numpy as np
 import pytest
 
-from cohesivefoam import cli, pictures
-from cohesivefoam.summary import format_summary, summary_lines
-from conftest import FOAM_ENV, TOP, Runner
+from cohesivefoam import case_pictures, cli
+from cohesivefoam.summary import summary_lines
+from conftest import TOP, Runner
 
 TUTORIAL = TOP / "tutorials" / "cohesiveFluidisedBed" / "liBed2D"
 PNGS = (
@@ -135,7 +130,7 @@ def _assert_picture(path: Path, min_bytes: int = 15_000) -> None:
 
 
 def test_grid_is_structured_and_matches_blockmesh_order() -> None:
-    grid = pictures.make_grid(centres())
+    grid = case_pictures.make_grid(centres())
     assert grid.shape == (NY, NX)
     assert grid.image_index is not None
     assert grid.x_edges is not None and grid.y_edges is not None
@@ -147,37 +142,37 @@ def test_grid_is_structured_and_matches_blockmesh_order() -> None:
 
 def test_unstructured_centres_fall_back_to_triangulation() -> None:
     rng = np.random.default_rng(1)
-    grid = pictures.make_grid(np.c_[rng.random(30), rng.random(30), np.zeros(30)])
+    grid = case_pictures.make_grid(np.c_[rng.random(30), rng.random(30), np.zeros(30)])
     assert grid.image_index is None
-    h, a = pictures.lateral_profile(grid, np.ones(30), 5)
+    h, a = case_pictures.lateral_profile(grid, np.ones(30), 5)
     assert len(h) == 5
     np.testing.assert_allclose(a[np.isfinite(a)], 1.0)
 
 
 def test_lateral_profile_is_the_row_mean() -> None:
-    grid = pictures.make_grid(centres())
+    grid = case_pictures.make_grid(centres())
     values = alpha_at(0.3)
-    heights, profile = pictures.lateral_profile(grid, values, 50)
+    heights, profile = case_pictures.lateral_profile(grid, values, 50)
     expected = values.reshape(NY, NX).mean(axis=1)
     np.testing.assert_allclose(profile, expected)
     np.testing.assert_allclose(heights, (np.arange(NY) + 0.5) * DX)
 
 
 def test_case_parameters_take_the_run_options(synthetic_case: Path) -> None:
-    params = pictures.case_parameters(synthetic_case)
+    params = case_pictures.case_parameters(synthetic_case)
     assert params["N_Bo"] == 48  # system/runOptions overrides 960
     assert params["alphaCoh1"] == pytest.approx(0.05)
     assert params["UbyUmf"] == 5
     assert params["averageStart"] == pytest.approx(0.15)
-    text = pictures.parameter_text(params)
+    text = case_pictures.parameter_text(params)
     assert "48" in text and "0.05" in text and "5" in text
 
 
 def test_mean_voidage_without_bedstatistics_averages_written_times(
     synthetic_case: Path,
 ) -> None:
-    data = pictures.load_case(synthetic_case)
-    mean, source = pictures.mean_voidage(data)
+    data = case_pictures.load_case(synthetic_case)
+    mean, source = case_pictures.mean_voidage(data)
     # averageStart 0.15: the times 0.2 and 0.3
     expected = 1.0 - 0.5 * (alpha_at(0.2) + alpha_at(0.3))
     np.testing.assert_allclose(mean, expected)
@@ -187,29 +182,29 @@ def test_mean_voidage_without_bedstatistics_averages_written_times(
 def test_mean_voidage_prefers_bedstatistics(synthetic_case: Path) -> None:
     field = np.linspace(0.4, 1.0, NX * NY)
     write_scalar(synthetic_case / "0.3" / "bedStatistics:voidageMean", field)
-    data = pictures.load_case(synthetic_case)
-    mean, source = pictures.mean_voidage(data)
+    data = case_pictures.load_case(synthetic_case)
+    mean, source = case_pictures.mean_voidage(data)
     np.testing.assert_allclose(mean, field)
     assert "bedStatistics" in source and "0.15 to 0.3" in source
 
 
 def test_pressure_norm_is_centred_at_zero() -> None:
-    norm = pictures.pressure_norm(np.array([-2.0, 0.0, 100.0]))
+    norm = case_pictures.pressure_norm(np.array([-2.0, 0.0, 100.0]))
     assert norm(0.0) == pytest.approx(0.5)
     assert norm(-2.0) == pytest.approx(0.0)
     assert norm(100.0) == pytest.approx(1.0)
     # no tensile cell: still a diverging norm with 0 in the middle
-    norm = pictures.pressure_norm(np.array([1.0, 5.0]))
+    norm = case_pictures.pressure_norm(np.array([1.0, 5.0]))
     assert norm.vmin < 0 < norm.vmax and norm(0.0) == pytest.approx(0.5)
 
 
 def test_f_rtau_from_fields_when_no_function_object_output(
     synthetic_case: Path,
 ) -> None:
-    data = pictures.load_case(synthetic_case)
-    values, _ = pictures._field_samples(data, "Rtau.particles")
-    cdf = pictures._empirical_cdf(values)
-    f = pictures.f_rtau(data, cdf)
+    data = case_pictures.load_case(synthetic_case)
+    values, _ = case_pictures._field_samples(data, "Rtau.particles")
+    cdf = case_pictures._empirical_cdf(values)
+    f = case_pictures.f_rtau(data, cdf)
     # the cells with alpha > 0.3 (R_tau 0.1) over the two sampled times
     dense = np.concatenate([alpha_at(t) > 0.3 for t in (0.2, 0.3)])
     assert f == pytest.approx(dense.mean())
@@ -224,14 +219,14 @@ def test_f_rtau_prefers_f_dat(synthetic_case: Path) -> None:
     (out / "RtauCDF.dat").write_text(
         "# Rtau_upper count CDF\n0.01 1 0.1\n1 5 0.6\n100 4 1\ninf 0 1\n"
     )
-    data = pictures.load_case(synthetic_case)
-    rtau = pictures._cdf_from_table("RtauCDF.dat", data)
+    data = case_pictures.load_case(synthetic_case)
+    rtau = case_pictures._cdf_from_table("RtauCDF.dat", data)
     assert rtau is not None and np.isfinite(rtau[0]).all() and len(rtau[0]) == 3
-    assert pictures.f_rtau(data, rtau) == pytest.approx(0.625)
+    assert case_pictures.f_rtau(data, rtau) == pytest.approx(0.625)
 
 
 def test_make_pictures_writes_every_png(synthetic_case: Path) -> None:
-    written = pictures.make_pictures(synthetic_case)
+    written = case_pictures.make_pictures(synthetic_case)
     assert sorted(p.name for p in written) == sorted(PNGS)
     for path in written:
         assert path.parent == synthetic_case / "pictures"
@@ -263,14 +258,14 @@ def test_centres_from_polymesh_match_writecellcentres(
         + "boundary (walls { type wall; faces ((0 4 7 3) (2 6 5 1)); });\n"
     )
     foam(["blockMesh"], cwd=case, log="log.blockMesh")
-    computed = pictures._polymesh_centres(case)
+    computed = case_pictures._polymesh_centres(case)
     (case / "0").mkdir()
     foam(["postProcess", "-func", "writeCellCentres", "-time", "0"], cwd=case)
-    written = pictures.cell_centres(case)
+    written = case_pictures.cell_centres(case)
     assert written.shape == (40, 3)
     np.testing.assert_allclose(computed, written, rtol=1e-5, atol=1e-9)
     # graded in y: not uniform rows, but still a structured grid
-    assert pictures.make_grid(computed).shape == (10, 4)
+    assert case_pictures.make_grid(computed).shape == (10, 4)
 
 
 def test_cli_pictures(
@@ -286,120 +281,8 @@ def test_cli_pictures(
 
 
 def test_summary_lists_pictures_and_paraview(synthetic_case: Path) -> None:
-    pictures.make_pictures(synthetic_case)
+    case_pictures.make_pictures(synthetic_case)
     (synthetic_case / "bed.foam").touch()
     lines = dict(summary_lines(synthetic_case))
     assert "voidage.png" in lines["pictures"]
     assert lines["ParaView"].endswith("bed.foam")
-
-
-# ---------------------------------------------------------------------------
-# The main job
-
-
-def _tree(directory: Path) -> dict[str, float]:
-    return {
-        os.fspath(p.relative_to(directory)): p.stat().st_mtime
-        for p in directory.rglob("*")
-    }
-
-
-@pytest.mark.parametrize(
-    ("args", "message"),
-    [
-        (["-bogus"], "unknown option -bogus"),
-        (["-endTime"], "-endTime needs a value"),
-        (["-endTime", "soon"], "-endTime 'soon': must be a number"),
-        (["-endTime", "0.1", "-averageStart", "0.2"], "-averageStart '0.2': must be"),
-    ],
-)
-def test_main_job_rejects_bad_options(args: list[str], message: str) -> None:
-    proc = subprocess.run(
-        [str(TOP / "Allrun"), *args], capture_output=True, text=True, timeout=60
-    )
-    assert proc.returncode == 1
-    assert message in proc.stderr
-    assert "Usage: Allrun" in proc.stderr
-
-
-@pytest.mark.slow
-def test_main_job(tmp_path: Path) -> None:
-    run_dir = tmp_path / "run"
-    before = _tree(TUTORIAL)
-    start = time.monotonic()
-    proc = subprocess.run(
-        [
-            str(TOP / "Allrun"),
-            "-endTime",
-            "0.02",
-            "-averageStart",
-            "0.005",
-            "-runDir",
-            str(run_dir),
-        ],
-        env=FOAM_ENV,
-        capture_output=True,
-        text=True,
-        timeout=1800,
-        stdin=subprocess.DEVNULL,
-    )
-    elapsed = time.monotonic() - start
-    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
-    out = proc.stdout
-    case = run_dir / "liBed2D"
-
-    # The run reached the end time in its own copy of the tutorial
-    assert (case / "0.02" / "alpha.particles").is_file()
-    assert (case / "0.02" / "ps.particles").is_file()
-    assert "End" in (case / "log.cohesiveTwoPhaseEulerFoam").read_text()
-    assert (run_dir / "common" / "RunFunctions").is_file()
-    assert _tree(TUTORIAL) == before, "the checked-in tutorial was modified"
-
-    # ParaView
-    vtk = list((case / "VTK").rglob("*.vt*"))
-    assert len(vtk) >= 2, vtk  # several times
-    assert (case / "liBed2D.foam").is_file()
-
-    # Pictures
-    for name in PNGS:
-        _assert_picture(case / "pictures" / name)
-
-    # Progress (plain lines when not a terminal) and the summary
-    assert "t = 0.02 / 0.02 s (100 %)" in out
-    labels = (
-        "regime",
-        "F(R_tau < 1)",
-        "bed eps_s",
-        "emulsion eps_s",
-        "mean solids speed [m/s]",
-        "mean granular temperature [m2/s2]",
-        "wall time",
-        "pictures",
-        "ParaView",
-    )
-    summary = {
-        line.split("  ", 1)[0].strip(): line.split("  ", 1)[1].strip()
-        for line in out.splitlines()
-        if "  " in line and not line.startswith(" ")
-    }
-    for label in labels:
-        assert label in summary, (label, out[-2000:])
-        assert not summary[label].startswith("n/a"), (label, summary[label])
-    regime = summary["regime"].split()[0]
-    assert regime in (
-        "bubbling",
-        "bubblingClustering",
-        "bubblelessExpansion",
-        "stationary",
-    )
-    assert 0.0 <= float(summary["F(R_tau < 1)"].split()[0]) <= 1.0
-    assert 0.3 < float(summary["bed eps_s"].split()[0]) < 0.65
-    # The decider's averages come with their standard errors and window
-    assert "averaging window" in summary, out[-2000:]
-    assert "±" in summary["F(R_tau < 1)"], summary["F(R_tau < 1)"]
-    wall = float(summary["wall time"].split()[0])
-    assert 0 < wall < elapsed
-    assert str(case / "pictures") in summary["pictures"]
-
-    # The same summary as the command
-    assert format_summary(summary_lines(case, 0.005)).splitlines()[1] in out
