@@ -28,11 +28,11 @@ from foamlib import FoamFile
 from cohesivefoam import (
     analysis,
     outputs,
-    plots,
     procs,
     regimes,
     runner,
     study,
+    study_plots,
     summary,
 )
 from cohesivefoam.cli import main
@@ -949,7 +949,7 @@ def _plot_study(tmp_path: Path) -> Path:
 
 def test_plots(tmp_path: Path) -> None:
     study_dir = _plot_study(tmp_path)
-    figures = plots.make_plots(study_dir)
+    figures = study_plots.make_plots(study_dir)
     for name in ("regime-map", "cdfs", "granular-temperature", "velocity-variance"):
         for ext in ("png", "svg"):
             assert (study_dir / "plots" / f"{name}.{ext}").stat().st_size > 1000
@@ -1604,7 +1604,7 @@ def test_unwritable_outputs_are_one_line_errors(
     def full(*_args: object, **_kwargs: object) -> None:
         raise OSError(28, "No space left on device", str(study_dir / "plots"))
 
-    monkeypatch.setattr(plots.Figure, "savefig", full)
+    monkeypatch.setattr(study_plots.Figure, "savefig", full)
     assert main(["plot", str(study_dir)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert err == [f"cohesivefoam: error: No space left on device: {study_dir}/plots"]

@@ -288,6 +288,19 @@ def main(argv: list[str] | None = None) -> int:
         "plot", help="plot a regime-map study (PNG and SVG in STUDYDIR/plots)"
     )
     p_plot.add_argument("study_dir", type=Path, metavar="STUDYDIR")
+    p_table = sub.add_parser(
+        "table",
+        help="print a study's deciding figures, each average with its standard "
+        "error (Markdown or CSV)",
+    )
+    p_table.add_argument("study_dir", type=Path, metavar="STUDYDIR")
+    p_table.add_argument(
+        "--format",
+        dest="table_format",
+        choices=("markdown", "csv"),
+        default="markdown",
+        help="markdown (default) or csv",
+    )
     p_chart = sub.add_parser(
         "chart",
         help="place a study on the fluidization chart of Grace (d*, u*) with "
@@ -334,6 +347,11 @@ def main(argv: list[str] | None = None) -> int:
             figures = make_plots(args.study_dir)
             for name in figures:
                 print(os.fspath(args.study_dir / "plots" / f"{name}.png"), "(and .svg)")
+            return 0
+        if args.command == "table":
+            from cohesivefoam.study_table import table
+
+            print(table(args.study_dir, args.table_format), end="")
             return 0
         if args.command == "chart":
             from cohesivefoam.chart import make_chart
