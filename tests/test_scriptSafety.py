@@ -351,6 +351,7 @@ def test_gmsh_allclean_keeps_a_system_it_did_not_copy(checkout: Path) -> None:
         ("liBedGmsh", ["-alphaCoh1", "1e-3x"], "-alphaCoh1"),
         ("umf", ["-endTime", "0"], "-endTime"),
         ("umf", ["-UbyUmf", "0.5 0.50"], "-UbyUmf"),
+        ("umf", ["-drag", "Gidaspow"], "-drag"),
     ],
 )
 def test_tutorial_refuses_bad_options_before_anything(
