@@ -123,7 +123,12 @@ def _fake_study(tmp_path: Path) -> Path:
     )
     study.write_json_atomic(
         sd / "regime-map.json",
-        {"points": [{"name": n, "regime": r} for n, r in regimes.items()]},
+        {
+            "points": [
+                {"name": n, "regime": r, "switches": "dissipationTerm=source"}
+                for n, r in regimes.items()
+            ]
+        },
     )
     return sd
 
@@ -140,6 +145,7 @@ def test_chart_of_a_study(tmp_path: Path, capsys: pytest.CaptureFixture[str]) ->
     assert float(first["d_star"]) == pytest.approx(5.6117, rel=1e-4)
     assert float(first["u_star"]) == pytest.approx(0.15140, rel=1e-4)
     assert first["regime"] == "bubbling" and float(first["N_Bo"]) == 960
+    assert first["switches"] == "dissipationTerm=source"  # tells variants apart
     second = rows["NBo3840_aCoh0.05_u5_dp0.000296"]
     assert float(second["d_star"]) == pytest.approx(2 * 5.6117, rel=1e-4)
     assert second["regime"] == "n/a"  # not classified (no report row)

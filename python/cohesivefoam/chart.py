@@ -265,6 +265,7 @@ CHART_COLUMNS = (
     "N_Bo",
     "alphaCoh1",
     "uByUmf",
+    "switches",
     "regime",
 )
 
@@ -315,6 +316,7 @@ def chart_rows(study_dir: Path) -> tuple[list[dict[str, Any]], Material]:
                 "N_Bo": _number(params, ("N_Bo",)),
                 "alphaCoh1": _number(params, ("alphaCoh1",)),
                 "uByUmf": ratio,
+                "switches": rec.get("switches") or "",
                 "regime": rec.get("regime") or "n/a",
             }
         )
