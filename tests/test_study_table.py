@@ -71,6 +71,8 @@ def test_table_of_a_study(tmp_path: Path) -> None:
     lines = proc.stdout.splitlines()
     assert lines[0].startswith("| N_Bo | alpha_coh,1 | u/u_mf | switches | regime |")
     assert len(lines) == 2 + 4
+    # every row has the heading's number of cells (no stray '|' in a cell)
+    assert {line.count("|") for line in lines} == {lines[0].count("|")}
     # ordered by switches, then N_Bo
     assert [line.split(" | ")[3] for line in lines[2:]] == [
         "dissipationTerm=sink",

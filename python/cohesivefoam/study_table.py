@@ -5,8 +5,9 @@ Read from ``STUDYDIR/regime-map.json`` (written by ``cohesivefoam
 regime-map``); printed as a Markdown table (for notes and docs, the form of
 ``docs/model-identification.md``) or as CSV.  Rows are ordered by model
 switches, then N_Bo, alpha_coh,1 and u/u_mf.  A time average is written
-``value ± standard error``; ``max |drift|`` above 3 marks a window that is
-not stationary (see ``cohesivefoam.analysis.DRIFT_LIMIT``).
+``value ± standard error``; a ``largest drift`` (the largest |drift| of the
+point's averages, in standard errors) above 3 marks a window that is not
+stationary (see ``cohesivefoam.analysis.DRIFT_LIMIT``).
 """
 
 from __future__ import annotations
@@ -91,7 +92,7 @@ def rows(points: Sequence[dict[str, Any]]) -> tuple[list[str], list[list[str]]]:
     heading = ["N_Bo", "alpha_coh,1", "u/u_mf"]
     heading += ["switches"] if switches else []
     heading += [h for h, _, _ in COLUMNS]
-    heading += ["window [s]", "max |drift|", "status"]
+    heading += ["window [s]", "largest drift [SE]", "status"]
     out: list[list[str]] = []
     for p in sorted(points, key=_key):
         row = [format_value(float(p[k])) for k in ("N_Bo", "alphaCoh1", "uByUmf")]
