@@ -475,7 +475,12 @@ def test_restart_equals_uninterrupted(site_foam: Runner, tracked: Path) -> None:
         ("nSizeBins=0", "valid is nSizeBins >= 1 and nSizeBins <= 10000"),
         ("sizeMax=0.5", "valid is sizeMax > 1 (sizeMin) and finite"),
         ("dp=-1", "valid is dp > 0 and finite"),
-        ("criterion=bogus", "Entry criterion = bogus"),
+        (
+            "criterion=bogus",
+            "Entry 'criterion' = bogus in"
+            ' "functions.agglomerates(criterion=bogus)" is not valid:'
+            " valid are tensile or Rtau",
+        ),
         ("alphamin=0.3", "Unknown entry 'alphamin' (did you mean 'alphaMin'?)"),
     ],
 )

@@ -402,6 +402,82 @@ def test_regime_thresholds_are_inclusive(
     assert classify(evidence).regime == expected
 
 
+@pytest.fixture()
+def bed_and_freeboard(meshed_bed: Path, tmp_path: Path) -> Path:
+    """One saved time: cells 0-2999 bed (eps_s 0.5), 3000-5999 dilute
+    (eps_s 0.01); R_tau 0.5 in cells 0-1499 and 3000-5999, 2 in 1500-2999;
+    p_s < 0 in cells 0-749 (bed) and 3000-3999 (dilute)."""
+    case = clone(meshed_bed, tmp_path / "freeboard")
+    cells = np.arange(NCELLS)
+    write_field(case, "1", "alpha.particles", np.where(cells < 3000, 0.5, 0.01))
+    write_field(case, "1", "U.particles", [0, 0, 0], "[0 1 -1 0 0 0 0]")
+    write_field(
+        case,
+        "1",
+        "Rtau.particles",
+        np.where((cells >= 1500) & (cells < 3000), 2.0, 0.5),
+    )
+    tensile = (cells < 750) | ((cells >= 3000) & (cells < 4000))
+    write_field(
+        case,
+        "1",
+        "pTensile.particles",
+        np.where(tensile, -5.0, -1.0),
+        "[1 -1 -2 0 0 0 0]",
+    )
+    write_field(case, "1", "pCompressive.particles", 4.0, "[1 -1 -2 0 0 0 0]")
+    return case
+
+
+@pytest.mark.parametrize(
+    ("cells", "F", "n"),
+    [
+        # bed: 1500 of the 3000 bed cells have R_tau < 1
+        ("", 0.5, 3000),
+        ("bed", 0.5, 3000),
+        # all: those 1500 and the 3000 dilute cells, of 6000
+        ("all", 0.75, 6000),
+    ],
+)
+def test_rtau_cells(
+    site_foam: Runner, bed_and_freeboard: Path, cells: str, F: float, n: int
+) -> None:
+    """Issue 13: RtauCells bed|all sets the cells of F(R_tau < 1) in both
+    objects that compute it; the default is bed; the tensile fraction
+    stays over the bed (750 of 3000) whatever RtauCells."""
+    case = bed_and_freeboard
+    args = f"(RtauCells={cells})" if cells else ""
+    post(site_foam, case, f"shearYieldRatio{args}")
+    row = last_row(out(case, f"shearYieldRatio{args}", "F.dat"))
+    assert row["F_Rtau_lt_1"] == F
+    _, cdf = read_dat(out(case, f"shearYieldRatio{args}", "RtauCDF.dat"))
+    assert sum(float(r[1]) for r in cdf) == n
+
+    post(site_foam, case, f"fluidizationRegime{args}")
+    row = last_row(out(case, f"fluidizationRegime{args}", "regime.dat"))
+    assert row["F_Rtau_lt_1"] == F
+    assert row["tensileCellFraction"] == 0.25
+    assert row["alphaBed"] == pytest.approx(0.5, rel=1e-12)
+
+
+@pytest.mark.parametrize("func", ["shearYieldRatio", "fluidizationRegime"])
+def test_rtau_cells_unknown_value(
+    site_foam: Runner, synthetic: Path, func: str
+) -> None:
+    proc = site_foam(
+        ["postProcess", "-func", f"{func}(RtauCells=every)", "-noZero"],
+        cwd=synthetic,
+        log=f"log.{func}.RtauCells",
+        check=False,
+    )
+    text = " ".join((proc.stdout + proc.stderr).split())
+    assert proc.returncode != 0, text[-2000:]
+    assert (
+        f"Entry 'RtauCells' = every in \"functions.{func}(RtauCells=every)\""
+        " is not valid: valid are bed or all"
+    ) in text, text[-2000:]
+
+
 # --------------------------------------------------------------------------
 # Serial versus parallel
 
@@ -537,11 +613,11 @@ IN_RUN = """
     }
 """
 
-# Restart-state dictionaries compared between the runs
+# Restart-state entries compared between the runs, at any depth (the
+# batch-means states are sub-dictionaries: they hold the sums of the
+# averages that carry a standard error, each sum stored once)
 STATE_KEYS = [
     "nSamples",
-    "sumAlphaThetaV",
-    "sumAlphaV",
     "sums",
     "alphaCounts",
     "counts",
@@ -549,21 +625,43 @@ STATE_KEYS = [
     "nBed",
     "alphaMean",
     "alphaM2",
+    "batchSize",
+    "numSum",
+    "denSum",
+    "openNum",
+    "openDen",
+    "openCount",
+    "batchNum",
+    "batchDen",
 ]
 
 
 def state_numbers(case: Path, time: str) -> dict[str, np.ndarray]:
+    """The STATE_KEYS entries of the state, named <object>[.<sub>].<key>."""
     text = (
         case / time / "uniform/functionObjects/functionObjectProperties"
     ).read_text()
     found: dict[str, np.ndarray] = {}
-    for block in re.finditer(r"(?m)^(\w+)\s*\{([^}]*)\}", text):
-        for key, value in re.findall(r"(?m)^\s*(\w+)\s+([^;]*);", block.group(2)):
-            if key in STATE_KEYS:
-                nums = re.sub(r"^\d+\s*\(", "", value).strip("() ")
-                found[f"{block.group(1)}.{key}"] = np.array(
-                    [float(v) for v in nums.split()]
-                )
+    scope: list[str] = []
+    # an entry (a list of equal values is written n {value}), a
+    # sub-dictionary's start, its end
+    token = r"(\w+)\s+(\d+\s*\{[^}]*\}|[^;{}]*);|(\w+)\s*\{|\}"
+    for m in re.finditer(token, text):
+        if m.group(3):
+            scope.append(m.group(3))
+        elif m.group(0) == "}":
+            scope.pop()
+        elif m.group(1) in STATE_KEYS and scope:
+            value = m.group(2).strip()
+            uniform = re.fullmatch(r"(\d+)\s*\{(.*)\}", value)
+            if uniform:
+                nums = [float(uniform.group(2))] * int(uniform.group(1))
+            else:
+                nums = [
+                    float(v)
+                    for v in re.sub(r"^\d+\s*\(", "", value).strip("()\n ").split()
+                ]
+            found[".".join([*scope, m.group(1)])] = np.array(nums)
     return found
 
 
@@ -607,12 +705,14 @@ def test_restart_continuity(
         startFrom="latestTime",
         libs='("libcohesiveKineticTheoryModels.so")',
     )
+    legacy = clone(halves, tmp_path / "legacy")
     run2 = site_foam(["cohesiveTwoPhaseEulerFoam"], cwd=halves, log="log.run2")
     assert "restarting" in run2.stdout
 
     # Up to T/2 both runs are the same computation: identical state
     a, b = state_numbers(full, "0.005"), state_numbers(halves, "0.005")
-    assert set(a) == set(b) and len(a) >= 15
+    # 12 entries of the objects, 9 of each of the 6 batch-means states
+    assert set(a) == set(b) and len(a) == 66, sorted(a)
     for key in a:
         np.testing.assert_array_equal(b[key], a[key], err_msg=key)
 
@@ -626,6 +726,10 @@ def test_restart_continuity(
             # histograms: a cell at a bin edge may change bins
             assert b[key].sum() == a[key].sum(), key
             np.testing.assert_allclose(b[key], a[key], atol=1e-3 * a[key].sum())
+        elif key.rsplit(".", 1)[-1] in ("batchNum", "batchDen", "openNum"):
+            # a batch sums a few samples: the restart's round-off (above) is
+            # relatively larger there (measured 1.3e-9)
+            np.testing.assert_allclose(b[key], a[key], rtol=1e-7, err_msg=key)
         else:
             np.testing.assert_allclose(b[key], a[key], rtol=1e-9, err_msg=key)
     assert b["solidsVelocityVariance.nSamples"][0] == 50
@@ -650,6 +754,91 @@ def test_restart_continuity(
     _, rows = read_dat(out(full, "granularTemperatureAverage", "Theta.dat"))
     second = np.mean([float(r[1]) for r in rows[25:]])
     assert abs(second - float(rows[-1][2])) > 1e-3 * abs(float(rows[-1][2]))
+
+    # A state written before the standard errors existed (the sums alone,
+    # no batch means) still restarts: the averages continue, the errors
+    # start afresh with a warning
+    _to_pre_batch_means_state(legacy, "0.005")
+    run3 = site_foam(["cohesiveTwoPhaseEulerFoam"], cwd=legacy, log="log.run2")
+    assert "no entry FBatches" in run3.stdout + run3.stderr
+    assert "no entry ThetaBatches" in run3.stdout + run3.stderr
+    for func, keys in (
+        ("granularTemperatureAverage", ["Theta_mean"]),
+        (
+            "fluidizationRegime",
+            [
+                "F_Rtau_lt_1",
+                "alphaSpread",
+                "alphaBed",
+                "alphaEmulsion",
+                "meanSolidsSpeed",
+                "tensileCellFraction",
+            ],
+        ),
+    ):
+        ra = last_row(out(full, func, DAT_FILES[func][0]))
+        rb = last_row(out(legacy, func, DAT_FILES[func][0], start="0.005"))
+        for key in keys:
+            assert rb[key] == pytest.approx(ra[key], rel=1e-7, abs=1e-15), (
+                func,
+                key,
+            )
+
+
+BATCH_STATES = (
+    "FBatches",
+    "alphaBedBatches",
+    "alphaEmulsionBatches",
+    "speedBatches",
+    "tensileBatches",
+    "ThetaBatches",
+)
+
+
+def _to_pre_batch_means_state(case: Path, time: str) -> None:
+    """Rewrite the state of time as the objects wrote it before the batch
+    means: fluidizationRegime's 8 running sums in the list sums (N(R<1),
+    N bed, N tensile, bed V, emulsion alpha V, emulsion V, bed alpha V,
+    bed alpha |U| V), granularTemperatureAverage's sumAlphaThetaV and
+    sumAlphaV, no batch-means sub-dictionaries."""
+    path = case / time / "uniform/functionObjects/functionObjectProperties"
+    text = path.read_text()
+    state = state_numbers(case, time)
+
+    def total(obj: str, batches: str, which: str) -> str:
+        return repr(float(state[f"{obj}.{batches}.{which}Sum"][0]))
+
+    regime = "fluidizationRegime"
+    assert total(regime, "speedBatches", "den") == total(
+        regime, "alphaBedBatches", "num"
+    )
+    sums = [
+        total(regime, "FBatches", "num"),
+        total(regime, "FBatches", "den"),
+        total(regime, "tensileBatches", "num"),
+        total(regime, "alphaBedBatches", "den"),
+        total(regime, "alphaEmulsionBatches", "num"),
+        total(regime, "alphaEmulsionBatches", "den"),
+        total(regime, "alphaBedBatches", "num"),
+        total(regime, "speedBatches", "num"),
+    ]
+    theta = "granularTemperatureAverage"
+    text = re.sub(
+        rf"(?m)^{regime}\s*\{{",
+        f"{regime}\n{{\n    sums 8({' '.join(sums)});",
+        text,
+    )
+    text = re.sub(
+        rf"(?m)^{theta}\s*\{{",
+        f"{theta}\n{{\n    sumAlphaThetaV {total(theta, 'ThetaBatches', 'num')};"
+        f"\n    sumAlphaV {total(theta, 'ThetaBatches', 'den')};",
+        text,
+    )
+    # a batch-means block, its lists of equal values (n {value}) included
+    block = r"\s*\{(?:[^{}]|\{[^{}]*\})*\}"
+    text, n = re.subn(rf"(?m)^\s*({'|'.join(BATCH_STATES)}){block}", "", text)
+    assert n == len(BATCH_STATES)
+    path.write_text(text)
 
 
 def _own_write_interval_functions(steps: int) -> str:
@@ -760,6 +949,24 @@ def test_missing_state_is_an_error(
     site_foam(["cohesiveTwoPhaseEulerFoam"], cwd=case, log="log.run3")
     _, rows = read_dat(out(case, "shearYieldRatio", "F.dat", start="0.002"))
     assert rows[-1][2] == "10"
+
+    # A state sampled over other cells (RtauCells) than the restart asks
+    for func in ("shearYieldRatio", "fluidizationRegime"):
+        other = functions.replace(
+            f'postProcessing/{func}"', f'postProcessing/{func}" RtauCells all;'
+        )
+        assert other != functions
+        set_control(case, other, endTime="0.006", startFrom="latestTime", **common)
+        proc = site_foam(
+            ["cohesiveTwoPhaseEulerFoam"], cwd=case, log="log.cells", check=False
+        )
+        text = " ".join((proc.stdout + proc.stderr).split())
+        assert proc.returncode != 0, text[-2000:]
+        assert "Entry 'RtauCells' = all in" in text, text[-2000:]
+        assert f"differs from RtauCells = bed of the stored state of {func}" in (
+            text
+        ), text[-2000:]
+    assert not (case / "0.006").exists()
 
     # A missing per-cell accumulator of a stored state
     (case / "0.004/solidsVelocityVariance:UMean").unlink()

@@ -27,12 +27,7 @@ Provenance
 #include "uniformDimensionedFields.H"
 #include "strictEntries.H"
 #include "restartState.H"
-
-// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
-
-const Foam::scalar Foam::RASModels::cohesiveKineticTheoryModel::RtauLarge =
-    1e15;
-
+#include "RtauLarge.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 

@@ -52,6 +52,7 @@ SourceFiles
 #include "stringOps.H"
 #include "FlatOutput.H"
 #include "error.H"
+#include "Enum.H"
 
 #include <cmath>
 #include <limits>
@@ -292,6 +293,38 @@ inline scalar readBoundedBy
     const scalar value = dict.getOrDefault<scalar>(key, deflt);
     checkRange(dict, key, value, b, lowerNote, upperNote);
     return value;
+}
+
+
+//- An optional word entry that names one of the values of an Enum; any
+//  other word is a FatalIOError naming the entry, its dictionary and the
+//  valid words
+template<class EnumType>
+inline EnumType readChoice
+(
+    const dictionary& dict,
+    const word& key,
+    const Enum<EnumType>& names,
+    const EnumType deflt
+)
+{
+    word value;
+    if (!dict.readIfPresent(key, value))
+    {
+        return deflt;
+    }
+    if (!names.found(value))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' = " << value << " in " << dict.name()
+            << " is not valid: valid are ";
+        forAll(names, i)
+        {
+            FatalIOError<< (i ? " or " : "") << names.names()[i];
+        }
+        FatalIOError<< exit(FatalIOError);
+    }
+    return names[value];
 }
 
 

@@ -49,10 +49,6 @@ Foam::functionObjects::agglomerates::locationNames
 namespace
 {
 
-// Per-region record gathered from the processors: global label, V, V_s,
-// V*C (3), wall, cap, highest h, lowest-cell key (h, x, y, z)
-const Foam::label nRecord = 13;
-
 // Overlaps within this relative difference are ties (the sums of a region
 // over processors come in another order than in serial)
 const Foam::scalar tieTol = 1e-9;
@@ -66,6 +62,93 @@ bool keyLess(const Foam::scalar* a, const Foam::scalar* b)
     }
     return false;
 }
+
+
+// One region's part on a processor, or the whole region once merged; sent
+// between processors as nRecord scalars in the order of pack()
+struct regionRecord
+{
+    //- Scalars per record
+    static const Foam::label nRecord = 13;
+
+    //- Global label of the region
+    Foam::scalar globalLabel = 0;
+
+    //- Volume and solids volume sum(eps_s V)
+    Foam::scalar V = 0;
+    Foam::scalar Vs = 0;
+
+    //- sum(V C), the numerator of the centroid
+    Foam::scalar VC[3] = {0, 0, 0};
+
+    //- 1 when a cell is on a wall, when a cell has a dilute cell below
+    Foam::scalar wall = 0;
+    Foam::scalar cap = 0;
+
+    //- Highest cell centre along the up direction
+    Foam::scalar hTop = -Foam::GREAT;
+
+    //- Rounded (h, x, y, z) of the lowest cell: the region's order
+    Foam::scalar lowest[4] =
+        {Foam::GREAT, Foam::GREAT, Foam::GREAT, Foam::GREAT};
+
+    //- Add another part of the same region
+    void merge(const regionRecord& part)
+    {
+        V += part.V;
+        Vs += part.Vs;
+        for (int d = 0; d < 3; ++d)
+        {
+            VC[d] += part.VC[d];
+        }
+        wall = Foam::max(wall, part.wall);
+        cap = Foam::max(cap, part.cap);
+        hTop = Foam::max(hTop, part.hTop);
+        if (keyLess(part.lowest, lowest))
+        {
+            std::copy(part.lowest, part.lowest + 4, lowest);
+        }
+    }
+
+    //- Append the nRecord scalars to \p list
+    void pack(Foam::DynamicList<Foam::scalar>& list) const
+    {
+        list.append(globalLabel);
+        list.append(V);
+        list.append(Vs);
+        list.append(VC[0]);
+        list.append(VC[1]);
+        list.append(VC[2]);
+        list.append(wall);
+        list.append(cap);
+        list.append(hTop);
+        list.append(lowest[0]);
+        list.append(lowest[1]);
+        list.append(lowest[2]);
+        list.append(lowest[3]);
+    }
+
+    //- The record of the nRecord scalars from \p s on
+    static regionRecord unpack(const Foam::scalar* s)
+    {
+        regionRecord r;
+        r.globalLabel = s[0];
+        r.V = s[1];
+        r.Vs = s[2];
+        std::copy(s + 3, s + 6, r.VC);
+        r.wall = s[6];
+        r.cap = s[7];
+        r.hTop = s[8];
+        std::copy(s + 9, s + 13, r.lowest);
+        return r;
+    }
+
+    //- The volume-weighted centroid
+    Foam::vector centroid() const
+    {
+        return Foam::vector(VC[0]/V, VC[1]/V, VC[2]/V);
+    }
+};
 
 bool clearlyGreater(const Foam::scalar a, const Foam::scalar b)
 {
@@ -166,7 +249,7 @@ Foam::boolList Foam::functionObjects::agglomerates::candidates
     }
     else
     {
-        crit = Rtau()().field() - 1;
+        crit = Rtau_.field(*this)().field() - 1;
     }
 
     boolList mask(alpha.size());
@@ -444,6 +527,7 @@ Foam::functionObjects::agglomerates::agglomerates
 :
     cohesivePhaseFunctionObject(name, runTime, dict),
     criterion_(criterion::tensile),
+    Rtau_(),
     alphaMin_(0.3),
     bubbleAlpha_(0.2),
     surfaceQuantile_(0.95),
@@ -515,22 +599,13 @@ bool Foam::functionObjects::agglomerates::read(const dictionary& dict)
         })
     );
 
-    const word criterionName
+    criterion_ = strictEntries::readChoice
     (
-        dict.lookupOrDefault<word>("criterion", "tensile")
+        dict, "criterion", criterionNames, criterion::tensile
     );
-    if (!criterionNames.found(criterionName))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry criterion = " << criterionName << " of " << type()
-            << " '" << name() << "' is not a criterion: valid are "
-            << criterionNames.sortedToc()
-            << exit(FatalIOError);
-    }
-    criterion_ = criterionNames[criterionName];
     pTensileName_ = fieldName(dict, "pTensile");
     pCompressiveName_ = fieldName(dict, "pCompressive");
-    readRtauEntries(dict);
+    Rtau_.read(*this, dict);
 
     {
         using namespace strictEntries;
@@ -600,7 +675,7 @@ void Foam::functionObjects::agglomerates::sample()
     };
 
     Map<label> localIndex;
-    DynamicList<scalar> records;
+    DynamicList<regionRecord> records;
     List<Map<scalar>> overlaps;
     forAll(region, celli)
     {
@@ -614,28 +689,20 @@ void Foam::functionObjects::agglomerates::sample()
             k = localIndex.size();
             localIndex.insert(region[celli], k);
             overlaps.append(Map<scalar>());
-            records.append(scalar(region[celli]));
-            for (label i = 1; i < 8; ++i)
-            {
-                records.append(0);
-            }
-            records.append(-GREAT);
-            for (label i = 0; i < 4; ++i)
-            {
-                records.append(GREAT);
-            }
+            records.append(regionRecord());
+            records[k].globalLabel = scalar(region[celli]);
         }
-        scalar* r = &records[k*nRecord];
+        regionRecord& r = records[k];
         const scalar h = C[celli] & up;
-        r[1] += V[celli];
-        r[2] += alpha[celli]*V[celli];
+        r.V += V[celli];
+        r.Vs += alpha[celli]*V[celli];
         for (direction d = 0; d < 3; ++d)
         {
-            r[3 + d] += V[celli]*C[celli][d];
+            r.VC[d] += V[celli]*C[celli][d];
         }
-        r[6] = max(r[6], scalar(wallCell[celli]));
-        r[7] = max(r[7], scalar(capCell[celli]));
-        r[8] = max(r[8], h);
+        r.wall = max(r.wall, scalar(wallCell[celli]));
+        r.cap = max(r.cap, scalar(capCell[celli]));
+        r.hTop = max(r.hTop, h);
         const scalar key[4] =
         {
             rounded(h),
@@ -643,9 +710,9 @@ void Foam::functionObjects::agglomerates::sample()
             rounded(C[celli].y()),
             rounded(C[celli].z())
         };
-        if (keyLess(key, r + 9))
+        if (keyLess(key, r.lowest))
         {
-            std::copy(key, key + 4, r + 9);
+            std::copy(key, key + 4, r.lowest);
         }
 
         const label j = label(prevId[celli] + 0.5);
@@ -670,7 +737,14 @@ void Foam::functionObjects::agglomerates::sample()
     // Every processor gets everything and takes the same decisions, so
     // that the state (identities, live list) is the same everywhere
     List<scalarList> allRecords(Pstream::nProcs());
-    allRecords[Pstream::myProcNo()] = records;
+    {
+        DynamicList<scalar> packed(regionRecord::nRecord*records.size());
+        for (const regionRecord& r : records)
+        {
+            r.pack(packed);
+        }
+        allRecords[Pstream::myProcNo()] = packed;
+    }
     Pstream::gatherList(allRecords);
     Pstream::scatterList(allRecords);
     List<scalarList> allOverlaps(Pstream::nProcs());
@@ -680,35 +754,22 @@ void Foam::functionObjects::agglomerates::sample()
 
     // Merge the parts of each region
     Map<label> regionOf;
-    DynamicList<scalar> merged;
+    DynamicList<regionRecord> merged;
     for (const scalarList& recs : allRecords)
     {
-        for (label s = 0; s < recs.size(); s += nRecord)
+        for (label s = 0; s < recs.size(); s += regionRecord::nRecord)
         {
-            const label g = label(recs[s]);
-            label k = regionOf.lookup(g, -1);
+            const regionRecord part(regionRecord::unpack(&recs[s]));
+            const label g = label(part.globalLabel);
+            const label k = regionOf.lookup(g, -1);
             if (k < 0)
             {
-                k = regionOf.size();
-                regionOf.insert(g, k);
-                for (label i = 0; i < nRecord; ++i)
-                {
-                    merged.append(recs[s + i]);
-                }
-                continue;
+                regionOf.insert(g, merged.size());
+                merged.append(part);
             }
-            scalar* r = &merged[k*nRecord];
-            for (label i = 1; i < 6; ++i)
+            else
             {
-                r[i] += recs[s + i];
-            }
-            for (label i = 6; i < 9; ++i)
-            {
-                r[i] = max(r[i], recs[s + i]);
-            }
-            if (keyLess(&recs[s + 9], r + 9))
-            {
-                std::copy(&recs[s + 9], &recs[s + 13], r + 9);
+                merged[k].merge(part);
             }
         }
     }
@@ -721,7 +782,7 @@ void Foam::functionObjects::agglomerates::sample()
         order.end(),
         [&merged](const label a, const label b)
         {
-            return keyLess(&merged[a*nRecord + 9], &merged[b*nRecord + 9]);
+            return keyLess(merged[a].lowest, merged[b].lowest);
         }
     );
     // Region index of each merged region
@@ -785,8 +846,7 @@ void Foam::functionObjects::agglomerates::sample()
     label nBorn = 0;
     for (label i = 0; i < nRegions; ++i)
     {
-        const scalar* r = &merged[order[i]*nRecord];
-        diameters[i] = equivalentDiameter(r[1])/dp_;
+        diameters[i] = equivalentDiameter(merged[order[i]].V)/dp_;
 
         const label j = parent[i];
         if (j > 0 && heir.lookup(j, -1) == i && liveIndex.found(j))
@@ -917,19 +977,19 @@ void Foam::functionObjects::agglomerates::sample()
     wordList where(nRegions);
     for (label i = 0; i < nRegions; ++i)
     {
-        const scalar* r = &merged[order[i]*nRecord];
-        Vsum += r[1];
-        Vssum += r[2];
+        const regionRecord& r = merged[order[i]];
+        Vsum += r.V;
+        Vssum += r.Vs;
         location l = location::emulsion;
-        if (r[6] > 0)
+        if (r.wall > 0)
         {
             l = location::wall;
         }
-        else if (r[8] >= hSurface)
+        else if (r.hTop >= hSurface)
         {
             l = location::surface;
         }
-        else if (r[7] > 0)
+        else if (r.cap > 0)
         {
             l = location::bubbleCap;
         }
@@ -987,12 +1047,12 @@ void Foam::functionObjects::agglomerates::sample()
     }
     for (label i = 0; writeRegions_ && i < nRegions; ++i)
     {
-        const scalar* r = &merged[order[i]*nRecord];
-        const vector centroid(r[3]/r[1], r[4]/r[1], r[5]/r[1]);
+        const regionRecord& r = merged[order[i]];
+        const vector centroid(r.centroid());
         regionsPtr_()
-            << time().timeName() << ' ' << i << ' ' << ids[i] << ' ' << r[1]
-            << ' ' << r[2] << ' ' << 1e3*diameters[i]*dp_ << ' '
-            << diameters[i] << ' ' << r[2]/r[1] << ' ' << centroid.x()
+            << time().timeName() << ' ' << i << ' ' << ids[i] << ' ' << r.V
+            << ' ' << r.Vs << ' ' << 1e3*diameters[i]*dp_ << ' '
+            << diameters[i] << ' ' << r.Vs/r.V << ' ' << centroid.x()
             << ' ' << centroid.y() << ' ' << centroid.z() << ' ' << where[i]
             << ' ' << origin[i] << ' ' << parent[i] << nl;
     }

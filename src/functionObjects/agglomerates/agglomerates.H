@@ -129,6 +129,7 @@ SourceFiles
 #define functionObjects_agglomerates_H
 
 #include "cohesivePhaseFunctionObject.H"
+#include "RtauSource.H"
 #include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -177,6 +178,9 @@ private:
 
         //- The criterion and its field names
         criterion criterion_;
+
+        //- Where R_tau comes from (criterion Rtau)
+        RtauSource Rtau_;
         word pTensileName_;
         word pCompressiveName_;
 

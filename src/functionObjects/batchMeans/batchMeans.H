@@ -155,6 +155,27 @@ public:
         //  errors; NaN with fewer than 8 closed batches
         scalar drift() const;
 
+        //- The numerator's sum over every sample
+        scalar numSum() const
+        {
+            return numSum_;
+        }
+
+        //- The denominator's sum over every sample
+        scalar denSum() const
+        {
+            return denSum_;
+        }
+
+        //- Count the sums of earlier samples that have no batches (a
+        //  restart state written before the standard errors existed): they
+        //  count in value(), not in the errors
+        void addEarlierSums(const scalar num, const scalar den)
+        {
+            numSum_ += num;
+            denSum_ += den;
+        }
+
         //- Number of samples
         label nSamples() const
         {

@@ -22,20 +22,39 @@ namespace functionObjects
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::scalarList Foam::functionObjects::bedStatistics::values() const
+Foam::scalarList Foam::functionObjects::bedStatistics::writeSums() const
 {
-    const auto ratio = [](const scalar a, const scalar b)
-    {
-        return mag(b) > VSMALL ? a/b : 0;
-    };
-
     return scalarList
     ({
-        ratio(sums_[0], sums_[1]),
-        ratio(sums_[2], sums_[3]),
-        ratio(sums_[4], sums_[0]),
-        ratio(sums_[5], sums_[6])
+        bedSums_.bedAlphaV,
+        bedSums_.bedV,
+        bedSums_.emulsionAlphaV,
+        bedSums_.emulsionV,
+        bedSums_.bedAlphaSpeedV,
+        bedTensileV_,
+        bedCompressiveV_
     });
+}
+
+
+void Foam::functionObjects::bedStatistics::readSums(const scalarList& sums)
+{
+    if (sums.size() != 7)
+    {
+        FatalIOErrorInFunction(dict_)
+            << type() << " '" << name() << "': entry sums of the stored"
+            << " state (uniform/functionObjects/functionObjectProperties of"
+            << " time " << time().timeName() << ") has " << sums.size()
+            << " values, not 7"
+            << exit(FatalIOError);
+    }
+    bedSums_.bedAlphaV = sums[0];
+    bedSums_.bedV = sums[1];
+    bedSums_.emulsionAlphaV = sums[2];
+    bedSums_.emulsionV = sums[3];
+    bedSums_.bedAlphaSpeedV = sums[4];
+    bedTensileV_ = sums[5];
+    bedCompressiveV_ = sums[6];
 }
 
 
@@ -43,7 +62,7 @@ void Foam::functionObjects::bedStatistics::writeState()
 {
     setPreciseProperty("nSamples", nSamples_);
     setPreciseProperty("nPressureSamples", nPressureSamples_);
-    setPreciseProperty("sums", sums_);
+    setPreciseProperty("sums", writeSums());
     setPreciseProperty("alphaCounts", alphaCounts_);
 
     const volScalarField& alphaMean = alphaMeanPtr_();
@@ -148,12 +167,13 @@ Foam::functionObjects::bedStatistics::bedStatistics
 )
 :
     cohesivePhaseFunctionObject(name, runTime, dict),
-    alphaMin_(0.05),
-    emulsionAlpha_(0.3),
+    bed_(),
     nHeightBins_(50),
     nAlphaBins_(100),
     nPressureSamples_(0),
-    sums_(7, Zero),
+    bedSums_(),
+    bedTensileV_(0),
+    bedCompressiveV_(0),
     alphaCounts_()
 {
     read(dict);
@@ -181,7 +201,7 @@ Foam::functionObjects::bedStatistics::bedStatistics
                 << exit(FatalIOError);
         }
         alphaCounts_ = counts;
-        sums_ = getProperty<scalarList>("sums");
+        readSums(getProperty<scalarList>("sums"));
         nSamples_ = getProperty<scalar>("nSamples");
         nPressureSamples_ = getProperty<scalar>("nPressureSamples");
 
@@ -210,9 +230,7 @@ bool Foam::functionObjects::bedStatistics::read(const dictionary& dict)
     pTensileName_ = fieldName(dict, "pTensile");
     pCompressiveName_ = fieldName(dict, "pCompressive");
 
-    alphaMin_ = readBounded(dict, "alphaMin", 0.05, bounds(0, false, 1, true));
-    emulsionAlpha_ =
-        readBounded(dict, "emulsionAlpha", 0.3, bounds(0, true, 1, false));
+    bed_.read(dict);
     nHeightBins_ =
         readBoundedLabel(dict, "nHeightBins", 50, bounds(1, false, 1e5, false));
     nAlphaBins_ =
@@ -224,15 +242,12 @@ bool Foam::functionObjects::bedStatistics::read(const dictionary& dict)
         alphaCounts_ = 0;
     }
 
-    checkKnownEntries
-    (
-        dict,
-        wordList
-        ({
-            "U", "pTensile", "pCompressive", "alphaMin", "emulsionAlpha",
-            "nHeightBins", "nAlphaBins"
-        })
-    );
+    wordList own
+    ({
+        "U", "pTensile", "pCompressive", "nHeightBins", "nAlphaBins"
+    });
+    own.append(bedSampler::entries());
+    checkKnownEntries(dict, own);
 
     return true;
 }
@@ -256,18 +271,9 @@ void Foam::functionObjects::bedStatistics::sample()
         mean += (alpha - mean)/nSamples_;
     }
 
-    const scalarField bed(pos(alpha - alphaMin_));
-    const scalarField emulsion(pos0(alpha - emulsionAlpha_));
+    const scalarField bed(bed_.bed(alpha));
     const scalarField bedV(bed*V);
-    const scalarField emulsionV(emulsion*V);
-
-    // Increments: the 7 sums, then the histogram
-    scalarList increments(7 + nAlphaBins_, Zero);
-    increments[0] = sum(alpha*bedV);
-    increments[1] = sum(bedV);
-    increments[2] = sum(alpha*emulsionV);
-    increments[3] = sum(emulsionV);
-    increments[4] = sum(alpha*mag(tU().field())*bedV);
+    bedSums_ += bed_.sample(alpha, tU(), V, bedV);
 
     if
     (
@@ -284,8 +290,15 @@ void Foam::functionObjects::bedStatistics::sample()
             getField<scalar>(pCompressiveName_, "pCompressive")
         );
 
-        increments[5] = sum(mag(tpT().field())*bedV);
-        increments[6] = sum(tpC().field()*bedV);
+        // Reduced as a list, like the bed sums (bedSampler::sample)
+        scalarList pressureV
+        ({
+            sum(mag(tpT().field())*bedV),
+            sum(tpC().field()*bedV)
+        });
+        reduceList(pressureV);
+        bedTensileV_ += pressureV[0];
+        bedCompressiveV_ += pressureV[1];
 
         nPressureSamples_ += 1;
         scalarField& pTmean = pTensileMeanPtr_->primitiveFieldRef();
@@ -294,43 +307,44 @@ void Foam::functionObjects::bedStatistics::sample()
         pCmean += (tpC().field() - pCmean)/nPressureSamples_;
     }
 
+    // The eps_s histogram of the bed cells
+    scalarList binCounts(nAlphaBins_, Zero);
     forAll(alpha, celli)
     {
         if (bed[celli] > 0)
         {
             const label bini =
                 max(0, min(label(alpha[celli]*nAlphaBins_), nAlphaBins_ - 1));
-            increments[7 + bini] += 1;
+            binCounts[bini] += 1;
         }
     }
-
-    reduceList(increments);
-
-    for (label i = 0; i < 7; ++i)
-    {
-        sums_[i] += increments[i];
-    }
+    reduceList(binCounts);
     forAll(alphaCounts_, bini)
     {
-        alphaCounts_[bini] += increments[7 + bini];
+        alphaCounts_[bini] += binCounts[bini];
     }
 
-    const scalarList vals(values());
+    const scalar tensileToCompressive =
+        bedSampler::sums::ratio(bedTensileV_, bedCompressiveV_);
 
-    Log << type() << ' ' << name() << ": alphaBed = " << vals[0]
-        << ", alphaEmulsion = " << vals[1]
-        << ", meanSolidsSpeed = " << vals[2]
-        << ", tensileToCompressive = " << vals[3] << endl;
+    Log << type() << ' ' << name() << ": alphaBed = " << bedSums_.alphaBed()
+        << ", alphaEmulsion = " << bedSums_.alphaEmulsion()
+        << ", meanSolidsSpeed = " << bedSums_.meanSolidsSpeed()
+        << ", tensileToCompressive = " << tensileToCompressive << endl;
 
     writeSeries
     (
         "bedStatistics.dat",
         "time alphaBed alphaEmulsion meanSolidsSpeed tensileToCompressive",
-        vals
+        scalarList
+        ({
+            bedSums_.alphaBed(),
+            bedSums_.alphaEmulsion(),
+            bedSums_.meanSolidsSpeed(),
+            tensileToCompressive
+        })
     );
 }
-
-
 
 
 // ************************************************************************* //

@@ -55,8 +55,12 @@ Description
     the fields, alphaProfile.dat and alphaCDF.dat are written at write times
     (and at the end in postProcess mode).
 
+    alphaBed, alphaEmulsion and meanSolidsSpeed are those of
+    fluidizationRegime (one bedSampler defines both).
+
     Restart: the mean fields (17 digits) and the sums, counts and sample
-    numbers in the function-object state.
+    numbers in the function-object state (the sums as the list of 7 it
+    always was, in the order of writeSums()).
 
 Usage
     \verbatim
@@ -82,6 +86,7 @@ SourceFiles
 #define functionObjects_bedStatistics_H
 
 #include "cohesivePhaseFunctionObject.H"
+#include "bedSampler.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -105,9 +110,8 @@ class bedStatistics
         word pTensileName_;
         word pCompressiveName_;
 
-        //- Bed and emulsion thresholds
-        scalar alphaMin_;
-        scalar emulsionAlpha_;
+        //- The bed and the emulsion (thresholds alphaMin, emulsionAlpha)
+        bedSampler bed_;
 
         //- Bins
         label nHeightBins_;
@@ -121,9 +125,12 @@ class bedStatistics
         //- Number of samples with pressure fields
         scalar nPressureSamples_;
 
-        //- Running sums: bed alpha V, bed V, emulsion alpha V, emulsion V,
-        //  bed alpha |U| V, bed |pTensile| V, bed pCompressive V
-        scalarList sums_;
+        //- Running bed and emulsion sums
+        bedSampler::sums bedSums_;
+
+        //- Running sum_bed(|pTensile| V) and sum_bed(pCompressive V)
+        scalar bedTensileV_;
+        scalar bedCompressiveV_;
 
         //- eps_s histogram over the bed
         scalarList alphaCounts_;
@@ -131,8 +138,11 @@ class bedStatistics
 
     // Private Member Functions
 
-        //- Running values: alphaBed, alphaEmulsion, speed, ratio
-        scalarList values() const;
+        //- The running sums as the state's list sums (its layout)
+        scalarList writeSums() const;
+
+        //- The running sums from the state's list sums
+        void readSums(const scalarList& sums);
 
 
 

@@ -149,7 +149,7 @@ void Foam::functionObjects::cohesivePhaseFunctionObject::writeStateField
 }
 
 
-void Foam::functionObjects::cohesivePhaseFunctionObject::readBatchState
+bool Foam::functionObjects::cohesivePhaseFunctionObject::readBatchState
 (
     const word& key,
     batchMeans& stats
@@ -159,6 +159,7 @@ void Foam::functionObjects::cohesivePhaseFunctionObject::readBatchState
     if (getDict(key, state))
     {
         stats = batchMeans(state);
+        return true;
     }
     else
     {
@@ -169,6 +170,7 @@ void Foam::functionObjects::cohesivePhaseFunctionObject::readBatchState
             << " standard errors start afresh, the averages do not"
             << endl;
     }
+    return false;
 }
 
 
@@ -268,65 +270,6 @@ void Foam::functionObjects::cohesivePhaseFunctionObject::checkKnownEntries
     valid.append(own);
 
     strictEntries::checkKnownEntries(dict, valid, type() + " '" + name() + "'");
-}
-
-
-void Foam::functionObjects::cohesivePhaseFunctionObject::readRtauEntries
-(
-    const dictionary& dict
-)
-{
-    RtauName_ = fieldName(dict, "Rtau");
-
-    const bool haveShear = dict.readIfPresent("tauShear", tauShearName_);
-    const bool haveYield = dict.readIfPresent("tauYield", tauYieldName_);
-
-    if (haveShear != haveYield)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry " << (haveShear ? "tauYield" : "tauShear") << " of "
-            << type() << " '" << name() << "' is missing: give both"
-            << " tauShear and tauYield, or neither (then " << RtauName_
-            << " is used)"
-            << exit(FatalIOError);
-    }
-    if (!haveShear)
-    {
-        tauShearName_.clear();
-        tauYieldName_.clear();
-    }
-}
-
-
-Foam::tmp<Foam::volScalarField::Internal>
-Foam::functionObjects::cohesivePhaseFunctionObject::Rtau() const
-{
-    if (tauShearName_.empty())
-    {
-        return getField<scalar>(RtauName_, "Rtau");
-    }
-
-    tmp<volScalarField::Internal> tshear
-    (
-        getField<scalar>(tauShearName_, "tauShear")
-    );
-    tmp<volScalarField::Internal> tyield
-    (
-        getField<scalar>(tauYieldName_, "tauYield")
-    );
-
-    // tau_yield <= 0 (no cohesion): a ratio beyond any bin (overflow)
-    const dimensionedScalar tauSmall("tauSmall", tyield().dimensions(), VSMALL);
-
-    return
-        tshear()/max(tyield(), tauSmall)
-      + pos0(tauSmall - tyield())
-       *dimensionedScalar
-        (
-            "large",
-            tshear().dimensions()/tauSmall.dimensions(),
-            GREAT
-        );
 }
 
 

@@ -3,17 +3,15 @@
   Copyright (C) 2026 cohesiveFoam contributors
   License GPL-3.0-or-later: GNU General Public License v3 or later (COPYING)
 -------------------------------------------------------------------------------
-Provenance
-    Askarishahi, Salehi & Radl (2022), Ind. Eng. Chem. Res.: R_tau =
-    tau_shear/tau_y.
--------------------------------------------------------------------------------
 Class
     Foam::functionObjects::cohesivePhaseFunctionObject
 
 Description
     Abstract base of the cohesiveFoam statistics function objects
     (shearYieldRatio, solidsVelocityVariance, granularTemperatureAverage,
-    bedStatistics, fluidizationRegime).  It holds what they share:
+    bedStatistics, fluidizationRegime, agglomerates).  It holds what they
+    share (R_tau is not among it: RtauSource, a member of the objects that
+    use it):
 
     - the phase (entry \c phase, default \c particles) and the field names
       derived from it (\c alpha.<phase>, \c U.<phase>, ...), each overridable
@@ -45,6 +43,34 @@ Description
 
     All reductions are global (gSum, reduce, listCombineGather), so serial
     and decomposed runs give the same statistics up to round-off.
+
+    Why not OpenFOAM's functionObjects::writeFile and time controls (v1912)
+    for the files and the window, which they would otherwise give:
+
+    - writeFile::createFile() appends ".dat" and, when the file exists,
+      opens <name>_<startTime>.dat instead: a second postProcess over the
+      same times would leave a stale regime.dat (which cohesivefoam reads)
+      beside a new regime_0.dat, and the snapshots (RtauCDF.dat,
+      alphaCDF.dat, ...), rewritten at every write time, would go to
+      another file after the first write.  Its initStream() sets
+      scientific format and a field width (the integer columns nSamples,
+      nBatches, batchSize would read 5.000000000000e+01), its header
+      writer pads the header with spaces, and writeFile::read() takes
+      writePrecision unchecked with the default 6 where ours is bounded
+      [1, 17], default 12.  Adopting it would change every .dat file;
+      what would stay of it is the output directory, which is the same
+      (postProcessing/<name>/<startTime>; it adds the region name for a
+      mesh region other than region0, ours does not).
+    - OpenFOAM's timeControl already wraps every object whose dictionary
+      has timeStart/timeEnd or an execute/writeControl (all templates do),
+      but its window is [timeStart - deltaT/2, timeEnd + deltaT/2]
+      (timeControl::active()): it would sample a step up to half a step
+      before timeStart (and in postProcess, where deltaT is the spacing of
+      the saved times, a saved time up to half that spacing before it).
+      Ours is the closed window to round-off (5e-7 deltaT), and timeStart
+      also decides whether a restart needs the stored state
+      (stateRequired()); execute() guards against a second sample in one
+      time step.  So the window stays ours, inside the stock one.
 
     Common entries:
     \table
@@ -128,34 +154,11 @@ protected:
         //- Time index of the last sample (no double sampling)
         label lastSampleIndex_;
 
-        //- Name of the R_tau field
-        word RtauName_;
-
-        //- Names of tau_shear and tau_yield (both empty: use RtauName_)
-        word tauShearName_;
-        word tauYieldName_;
-
         //- Time series file (master only, opened at the first sample)
         autoPtr<OFstream> seriesPtr_;
 
 
     // Protected Member Functions
-
-        //- Field name from entry \p key, default \p base + "." + phase
-        word fieldName(const dictionary& dict, const word& key) const;
-
-        //- Is the field in the registry or in the current time directory?
-        template<class Type>
-        bool foundField(const word& name) const;
-
-        //- The internal field of \p name from the registry or from disk;
-        //  FatalIOError naming \p entry when not found
-        template<class Type>
-        tmp<DimensionedField<Type, volMesh>> getField
-        (
-            const word& name,
-            const word& entry
-        ) const;
 
         //- FatalIOError for an entry of \p dict that neither this object
         //  (\p own), the common entries, OpenFOAM's function-object
@@ -165,13 +168,6 @@ protected:
             const dictionary& dict,
             const wordList& own
         ) const;
-
-        //- Read the entries Rtau, tauShear, tauYield
-        void readRtauEntries(const dictionary& dict);
-
-        //- R_tau of the current time: the field Rtau, or tauShear/tauYield
-        //  when both are given (tauYield <= 0 gives GREAT)
-        tmp<volScalarField::Internal> Rtau() const;
 
         //- Is this execute() a sample?  Also updates lastSampleIndex_
         bool sampleNow();
@@ -234,8 +230,9 @@ protected:
 
         //- Restore \p stats from the function-object state entry \p key;
         //  without it (a state written before the standard errors existed)
-        //  the errors start afresh, with a warning
-        void readBatchState(const word& key, batchMeans& stats) const;
+        //  the errors start afresh, with a warning, and false is returned
+        //  (the caller adds the state's earlier sums to \p stats)
+        bool readBatchState(const word& key, batchMeans& stats) const;
 
         //- Write a state field with 17 significant digits
         void writeStateField(const regIOobject& field) const;
@@ -273,6 +270,22 @@ public:
 
 
     // Member Functions
+
+        //- Field name from entry \p key, default \p key + "." + phase
+        word fieldName(const dictionary& dict, const word& key) const;
+
+        //- Is the field in the registry or in the current time directory?
+        template<class Type>
+        bool foundField(const word& name) const;
+
+        //- The internal field of \p name from the registry or from disk;
+        //  FatalIOError naming \p entry when not found
+        template<class Type>
+        tmp<DimensionedField<Type, volMesh>> getField
+        (
+            const word& name,
+            const word& entry
+        ) const;
 
         //- Read the common entries
         virtual bool read(const dictionary& dict);

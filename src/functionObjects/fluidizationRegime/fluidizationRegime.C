@@ -37,60 +37,94 @@ Foam::functionObjects::fluidizationRegime::regimeNames
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::scalarList Foam::functionObjects::fluidizationRegime::evidence() const
+Foam::functionObjects::fluidizationRegime::evidence
+Foam::functionObjects::fluidizationRegime::currentEvidence() const
 {
-    const auto ratio = [](const scalar a, const scalar b)
-    {
-        return mag(b) > VSMALL ? a/b : 0;
-    };
-
-    return scalarList
-    ({
-        ratio(sums_[0], sums_[1]),
-        sqrt(max(ratio(alphaM2_, sums_[3]), 0)),
-        alphaMean_,
-        ratio(sums_[4], sums_[5]),
-        ratio(sums_[7], sums_[6]),
-        ratio(sums_[2], sums_[1])
-    });
+    evidence e;
+    e.F = FBatches_.value();
+    e.alphaSpread =
+        sqrt
+        (
+            max(bedSampler::sums::ratio(alphaM2_, alphaBedBatches_.denSum()), 0)
+        );
+    e.alphaBed = alphaMean_;
+    e.alphaEmulsion = alphaEmulsionBatches_.value();
+    e.meanSolidsSpeed = speedBatches_.value();
+    e.tensileCellFraction = tensileBatches_.value();
+    return e;
 }
 
 
 Foam::functionObjects::fluidizationRegime::regime
 Foam::functionObjects::fluidizationRegime::classify
 (
-    const scalarList& e
+    const evidence& e
 ) const
 {
-    const scalar F = e[0];
-    const scalar spread = e[1];
-    const scalar alphaBed = e[2];
-    const scalar alphaEmulsion = e[3];
-    const scalar speed = e[4];
-    const scalar tensileFraction = e[5];
-
-    if (tensileFraction >= tensileFractionStationary_ && speed <= speedMax_)
+    if
+    (
+        e.tensileCellFraction >= tensileFractionStationary_
+     && e.meanSolidsSpeed <= speedMax_
+    )
     {
         return regime::stationary;
     }
 
     if
     (
-        F >= FBubbleless_
-     && spread <= alphaSpreadMax_
-     && mag(alphaBed - alphaEmulsion) <= alphaDifferenceMax_
-     && speed <= speedMax_
+        e.F >= FBubbleless_
+     && e.alphaSpread <= alphaSpreadMax_
+     && mag(e.alphaBed - e.alphaEmulsion) <= alphaDifferenceMax_
+     && e.meanSolidsSpeed <= speedMax_
     )
     {
         return regime::bubblelessExpansion;
     }
 
-    if (F >= FBubbling_)
+    if (e.F >= FBubbling_)
     {
         return regime::bubblingClustering;
     }
 
     return regime::bubbling;
+}
+
+
+void Foam::functionObjects::fluidizationRegime::readSumsState()
+{
+    // The layout of the list sums of those states: N(R<1), N bed,
+    // N tensile, bed V, emulsion alpha V, emulsion V, bed alpha V,
+    // bed alpha |U| V
+    const scalarList sums(getProperty<scalarList>("sums", scalarList()));
+
+    const auto restore = [&]
+    (
+        const word& key,
+        batchMeans& stats,
+        const label num,
+        const label den
+    )
+    {
+        if (readBatchState(key, stats))
+        {
+            return;
+        }
+        if (sums.size() != 8)
+        {
+            missingState
+            (
+                "entry " + key
+              + " of uniform/functionObjects/functionObjectProperties"
+            );
+        }
+        stats.addEarlierSums(sums[num], sums[den]);
+    };
+
+    restore("FBatches", FBatches_, 0, 1);
+    restore("alphaBedBatches", alphaBedBatches_, 6, 3);
+    restore("alphaEmulsionBatches", alphaEmulsionBatches_, 4, 5);
+    restore("speedBatches", speedBatches_, 7, 6);
+    restore("tensileBatches", tensileBatches_, 2, 1);
 }
 
 
@@ -104,15 +138,15 @@ Foam::functionObjects::fluidizationRegime::fluidizationRegime
 )
 :
     cohesivePhaseFunctionObject(name, runTime, dict),
-    alphaMin_(0.05),
-    emulsionAlpha_(0.3),
+    Rtau_(),
+    RtauCells_(RtauSource::cellSet::bed),
+    bed_(),
     FBubbling_(0.8),
     FBubbleless_(0.98),
     alphaSpreadMax_(0.03),
     alphaDifferenceMax_(0.01),
     speedMax_(0.01),
     tensileFractionStationary_(0.5),
-    sums_(8, Zero),
     alphaMean_(0),
     alphaM2_(0),
     FBatches_(),
@@ -125,18 +159,20 @@ Foam::functionObjects::fluidizationRegime::fluidizationRegime
 {
     read(dict);
 
-    if (restartAllowed() && foundProperty("sums"))
+    // The state: the batch means; before the standard errors existed, the
+    // list sums (until then also written beside them, the same numbers)
+    if
+    (
+        restartAllowed()
+     && (foundProperty("FBatches") || foundProperty("sums"))
+    )
     {
-        sums_ = getProperty<scalarList>("sums");
+        RtauSource::checkStoredCells(*this, dict, RtauCells_);
         alphaMean_ = getProperty<scalar>("alphaMean");
         alphaM2_ = getProperty<scalar>("alphaM2");
         nSamples_ = getProperty<scalar>("nSamples");
         windowStart_ = getProperty<scalar>("windowStart", -1);
-        readBatchState("FBatches", FBatches_);
-        readBatchState("alphaBedBatches", alphaBedBatches_);
-        readBatchState("alphaEmulsionBatches", alphaEmulsionBatches_);
-        readBatchState("speedBatches", speedBatches_);
-        readBatchState("tensileBatches", tensileBatches_);
+        readSumsState();
 
         Info<< "    " << this->name() << ": restarting with "
             << nSamples_ << " samples" << endl;
@@ -145,7 +181,8 @@ Foam::functionObjects::fluidizationRegime::fluidizationRegime
     {
         missingState
         (
-            "entry sums of uniform/functionObjects/functionObjectProperties"
+            "entry FBatches of"
+            " uniform/functionObjects/functionObjectProperties"
         );
     }
 }
@@ -159,14 +196,13 @@ bool Foam::functionObjects::fluidizationRegime::read(const dictionary& dict)
 
     cohesivePhaseFunctionObject::read(dict);
 
-    readRtauEntries(dict);
+    Rtau_.read(*this, dict);
+    RtauCells_ = RtauSource::readCells(dict);
     UName_ = fieldName(dict, "U");
     pTensileName_ = fieldName(dict, "pTensile");
     pCompressiveName_ = fieldName(dict, "pCompressive");
 
-    alphaMin_ = readBounded(dict, "alphaMin", 0.05, bounds(0, false, 1, true));
-    emulsionAlpha_ =
-        readBounded(dict, "emulsionAlpha", 0.3, bounds(0, true, 1, false));
+    bed_.read(dict);
     FBubbling_ =
         readBounded(dict, "FBubbling", 0.8, bounds(0, false, 1, false));
     FBubbleless_ = readBoundedBy
@@ -186,17 +222,15 @@ bool Foam::functionObjects::fluidizationRegime::read(const dictionary& dict)
         dict, "tensileFractionStationary", 0.5, bounds(0, false, 1, false)
     );
 
-    checkKnownEntries
-    (
-        dict,
-        wordList
-        ({
-            "U", "pTensile", "pCompressive", "alphaMin", "emulsionAlpha",
-            "FBubbling", "FBubbleless", "alphaSpreadMax",
-            "alphaDifferenceMax", "speedMax", "tensileFractionStationary",
-            "Rtau", "tauShear", "tauYield"
-        })
-    );
+    wordList own
+    ({
+        "U", "pTensile", "pCompressive", "FBubbling", "FBubbleless",
+        "alphaSpreadMax", "alphaDifferenceMax", "speedMax",
+        "tensileFractionStationary", "RtauCells"
+    });
+    own.append(bedSampler::entries());
+    own.append(RtauSource::entries());
+    checkKnownEntries(dict, own);
 
     return true;
 }
@@ -209,19 +243,22 @@ void Foam::functionObjects::fluidizationRegime::sample()
         getField<scalar>(alphaName_, "phase")
     );
     const tmp<volVectorField::Internal> tU(getField<vector>(UName_, "U"));
-    const tmp<volScalarField::Internal> tRtau(Rtau());
+    const tmp<volScalarField::Internal> tRtau(Rtau_.field(*this));
 
     const scalarField& alpha = talpha();
     const scalarField& V = mesh_.V();
 
-    const scalarField bed(pos(alpha - alphaMin_));
-    const scalarField emulsion(pos0(alpha - emulsionAlpha_));
+    const scalarField bed(bed_.bed(alpha));
     const scalarField bedV(bed*V);
-    const scalarField emulsionV(emulsion*V);
+    const bedSampler::sums bedSums(bed_.sample(alpha, tU(), V, bedV));
 
-    scalarList increments(8, Zero);
-    increments[0] = sum(bed*neg(tRtau().field() - 1));
-    increments[1] = sum(bed);
+    // Cell counts (exact in a scalar, so the reductions' order does not
+    // matter): N(R_tau < 1) and N of the sampled cells, N bed, N tensile
+    const scalarField sampled(RtauSource::mask(RtauCells_, bed));
+    scalar nBelowOne = sum(sampled*neg(tRtau().field() - 1));
+    scalar nSampled = sum(sampled);
+    scalar nBed = sum(bed);
+    scalar nTensile = 0;
 
     if
     (
@@ -237,25 +274,22 @@ void Foam::functionObjects::fluidizationRegime::sample()
         (
             getField<scalar>(pCompressiveName_, "pCompressive")
         );
-        increments[2] = sum(bed*neg(tpT().field() + tpC().field()));
+        nTensile = sum(bed*neg(tpT().field() + tpC().field()));
     }
 
-    increments[3] = sum(bedV);
-    increments[4] = sum(alpha*emulsionV);
-    increments[5] = sum(emulsionV);
-    increments[6] = sum(alpha*bedV);
-    increments[7] = sum(alpha*mag(tU().field())*bedV);
-
-    reduceList(increments);
+    reduce(nBelowOne, sumOp<scalar>());
+    reduce(nSampled, sumOp<scalar>());
+    reduce(nBed, sumOp<scalar>());
+    reduce(nTensile, sumOp<scalar>());
 
     // Pool the eps_s mean and M2 of this sample (two passes) with the
     // running ones (Chan, Golub & LeVeque)
-    const scalar Wb = increments[3];
+    const scalar Wb = bedSums.bedV;
     if (Wb > VSMALL)
     {
-        const scalar meanb = increments[6]/Wb;
+        const scalar meanb = bedSums.bedAlphaV/Wb;
         const scalar M2b = gSum(bedV*sqr(alpha - meanb));
-        const scalar W = sums_[3];
+        const scalar W = alphaBedBatches_.denSum();
         const scalar Wnew = W + Wb;
         const scalar delta = meanb - alphaMean_;
 
@@ -263,23 +297,19 @@ void Foam::functionObjects::fluidizationRegime::sample()
         alphaM2_ += M2b + sqr(delta)*W*Wb/Wnew;
     }
 
-    forAll(sums_, i)
-    {
-        sums_[i] += increments[i];
-    }
     nSamples_ += 1;
 
-    FBatches_.add(increments[0], increments[1]);
-    alphaBedBatches_.add(increments[6], increments[3]);
-    alphaEmulsionBatches_.add(increments[4], increments[5]);
-    speedBatches_.add(increments[7], increments[6]);
-    tensileBatches_.add(increments[2], increments[1]);
+    FBatches_.add(nBelowOne, nSampled);
+    alphaBedBatches_.add(bedSums.bedAlphaV, bedSums.bedV);
+    alphaEmulsionBatches_.add(bedSums.emulsionAlphaV, bedSums.emulsionV);
+    speedBatches_.add(bedSums.bedAlphaSpeedV, bedSums.bedAlphaV);
+    tensileBatches_.add(nTensile, nBed);
     if (windowStart_ < 0)
     {
         windowStart_ = time().value();
     }
 
-    const scalarList e(evidence());
+    const evidence e(currentEvidence());
     const regime r = classify(e);
 
     if (label(r) != lastRegime_)
@@ -290,10 +320,11 @@ void Foam::functionObjects::fluidizationRegime::sample()
     }
 
     Log << type() << ' ' << name() << ": " << regimeNames[r]
-        << " F = " << e[0] << " alphaSpread = " << e[1]
-        << " alphaBed = " << e[2] << " alphaEmulsion = " << e[3]
-        << " meanSolidsSpeed = " << e[4]
-        << " tensileCellFraction = " << e[5] << endl;
+        << " F = " << e.F << " alphaSpread = " << e.alphaSpread
+        << " alphaBed = " << e.alphaBed
+        << " alphaEmulsion = " << e.alphaEmulsion
+        << " meanSolidsSpeed = " << e.meanSolidsSpeed
+        << " tensileCellFraction = " << e.tensileCellFraction << endl;
 
     if (Pstream::master())
     {
@@ -312,12 +343,14 @@ void Foam::functionObjects::fluidizationRegime::sample()
         }
 
         OFstream& os = seriesPtr_();
-        os  << time().timeName() << ' ' << regimeNames[r];
-        for (const scalar v : e)
-        {
-            os  << ' ' << v;
-        }
-        os  << ' ' << FBatches_.standardError()
+        os  << time().timeName() << ' ' << regimeNames[r]
+            << ' ' << e.F
+            << ' ' << e.alphaSpread
+            << ' ' << e.alphaBed
+            << ' ' << e.alphaEmulsion
+            << ' ' << e.meanSolidsSpeed
+            << ' ' << e.tensileCellFraction
+            << ' ' << FBatches_.standardError()
             << ' ' << alphaBedBatches_.standardError()
             << ' ' << alphaEmulsionBatches_.standardError()
             << ' ' << speedBatches_.standardError()
@@ -335,11 +368,11 @@ void Foam::functionObjects::fluidizationRegime::sample()
 
 void Foam::functionObjects::fluidizationRegime::writeState()
 {
-    setPreciseProperty("sums", sums_);
     setPreciseProperty("alphaMean", alphaMean_);
     setPreciseProperty("alphaM2", alphaM2_);
     setPreciseProperty("nSamples", nSamples_);
     setPreciseProperty("windowStart", windowStart_);
+    setProperty("RtauCells", RtauSource::cellSetNames[RtauCells_]);
     setPreciseProperty("FBatches", FBatches_.state());
     setPreciseProperty("alphaBedBatches", alphaBedBatches_.state());
     setPreciseProperty

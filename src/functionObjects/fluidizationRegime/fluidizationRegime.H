@@ -41,10 +41,14 @@ Description
 
     The statistics are recomputed here (not taken from the other objects,
     which may be absent or configured differently); a few field passes per
-    sample.  Over the bed cells (eps_s > alphaMin) and all samples:
+    sample.  The bed and emulsion sums are those of bedStatistics (one
+    bedSampler defines both).  Over the bed cells (eps_s > alphaMin) and
+    all samples:
 
     - F: fraction of (cell, sample) pairs with R_tau < 1 (cell counts;
-      R_tau as in shearYieldRatio: Rtau.<phase>, or tauShear/tauYield);
+      R_tau as in shearYieldRatio: Rtau.<phase>, or tauShear/tauYield,
+      see RtauSource) over the bed cells, or over every cell of the mesh
+      with \c RtauCells all (as in shearYieldRatio);
     - alphaSpread: the cell-volume-weighted standard deviation of eps_s
       (pooled over samples with the update of Chan, Golub & LeVeque 1979;
       no sum of squares minus square of sums);
@@ -75,7 +79,13 @@ Description
     it, applies the same rule (python/cohesivefoam/regimes.py, the same
     entry names); docs/reference-case.md gives the study's criteria.
 
-    Restart: all running sums in the function-object state.
+    Restart: the running sums, each once, in the function-object state:
+    the five batch-means states (FBatches, alphaBedBatches, ...; their
+    sums are those of the averages), the pooled mean and M2 of eps_s, the
+    window start and RtauCells (a restart with another RtauCells is a
+    fatal error).  A state written before the standard errors existed
+    (the list sums alone) still restarts: its sums continue the
+    averages, the errors start afresh (with a warning).
 
 Usage
     \verbatim
@@ -92,6 +102,8 @@ Usage
         alphaDifferenceMax          0.01;   // [0, 1]
         speedMax                    0.01;   // m/s, >= 0
         tensileFractionStationary   0.5;    // [0, 1]
+        RtauCells                   bed;    // bed or all: the cells F
+                                            // samples
         // Rtau, or tauShear + tauYield; U, pTensile, pCompressive
     }
     \endverbatim
@@ -113,6 +125,8 @@ SourceFiles
 
 #include "cohesivePhaseFunctionObject.H"
 #include "batchMeans.H"
+#include "bedSampler.H"
+#include "RtauSource.H"
 #include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -144,6 +158,26 @@ public:
     //- Names of the regimes
     static const Enum<regime> regimeNames;
 
+    //- The running values the regime is decided by
+    struct evidence
+    {
+        //- F(R_tau < 1)
+        scalar F;
+
+        //- Volume-weighted standard deviation of eps_s over the bed
+        scalar alphaSpread;
+
+        //- Mean eps_s of the bed and of the emulsion
+        scalar alphaBed;
+        scalar alphaEmulsion;
+
+        //- sum(eps_s |u_s| V)/sum(eps_s V) over the bed
+        scalar meanSolidsSpeed;
+
+        //- Fraction of bed (cell, sample) pairs with p_s < 0
+        scalar tensileCellFraction;
+    };
+
 
 private:
 
@@ -154,9 +188,16 @@ private:
         word pTensileName_;
         word pCompressiveName_;
 
-        //- Thresholds
-        scalar alphaMin_;
-        scalar emulsionAlpha_;
+        //- Where R_tau comes from
+        RtauSource Rtau_;
+
+        //- The cells F samples
+        RtauSource::cellSet RtauCells_;
+
+        //- The bed and the emulsion (thresholds alphaMin, emulsionAlpha)
+        bedSampler bed_;
+
+        //- Thresholds of the rule
         scalar FBubbling_;
         scalar FBubbleless_;
         scalar alphaSpreadMax_;
@@ -164,17 +205,19 @@ private:
         scalar speedMax_;
         scalar tensileFractionStationary_;
 
-        //- Running sums: 0 N(R<1), 1 N bed, 2 N tensile, 3 bed V,
-        //  4 emulsion alpha V, 5 emulsion V, 6 bed alpha V, 7 bed alpha |U| V
-        scalarList sums_;
-
-        //- Pooled volume-weighted mean and M2 of eps_s over the bed
+        //- Pooled volume-weighted mean and M2 of eps_s over the bed (the
+        //  weight, the bed volume, is alphaBedBatches_.denSum())
         scalar alphaMean_;
         scalar alphaM2_;
 
-        //- The time averages again, per sample, for their standard errors
-        //  (batch means): F, alphaBed, alphaEmulsion, meanSolidsSpeed,
-        //  tensileCellFraction
+        //- The time averages with their standard errors (batch means),
+        //  the one copy of the running sums:
+        //  F: N(R_tau < 1)/N sampled;
+        //  alphaBed: bedAlphaV/bedV (the value reported is alphaMean_,
+        //  pooled, the same up to round-off);
+        //  alphaEmulsion: emulsionAlphaV/emulsionV;
+        //  meanSolidsSpeed: bedAlphaSpeedV/bedAlphaV;
+        //  tensileCellFraction: N(p_s < 0)/N bed
         batchMeans FBatches_;
         batchMeans alphaBedBatches_;
         batchMeans alphaEmulsionBatches_;
@@ -190,11 +233,15 @@ private:
 
     // Private Member Functions
 
-        //- The evidence: F, spread, bed, emulsion, speed, tensile fraction
-        scalarList evidence() const;
+        //- The evidence of the samples so far
+        evidence currentEvidence() const;
 
         //- The regime from the evidence
-        regime classify(const scalarList& e) const;
+        regime classify(const evidence& e) const;
+
+        //- Restore the state of a state written before the standard errors
+        //  existed (entry sums alone)
+        void readSumsState();
 
 
 public:

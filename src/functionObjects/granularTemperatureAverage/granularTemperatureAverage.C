@@ -34,20 +34,30 @@ Foam::functionObjects::granularTemperatureAverage::granularTemperatureAverage
 )
 :
     cohesivePhaseFunctionObject(name, runTime, dict),
-    sumAlphaThetaV_(0),
-    sumAlphaV_(0),
     ThetaBatches_(),
     windowStart_(-1)
 {
     read(dict);
 
-    if (restartAllowed() && foundProperty("sumAlphaV"))
+    // The state: ThetaBatches; before the standard errors existed, the
+    // sums sumAlphaThetaV and sumAlphaV alone (until then also written
+    // beside ThetaBatches, the same numbers)
+    if
+    (
+        restartAllowed()
+     && (foundProperty("ThetaBatches") || foundProperty("sumAlphaV"))
+    )
     {
-        sumAlphaThetaV_ = getProperty<scalar>("sumAlphaThetaV");
-        sumAlphaV_ = getProperty<scalar>("sumAlphaV");
         nSamples_ = getProperty<scalar>("nSamples");
         windowStart_ = getProperty<scalar>("windowStart", -1);
-        readBatchState("ThetaBatches", ThetaBatches_);
+        if (!readBatchState("ThetaBatches", ThetaBatches_))
+        {
+            ThetaBatches_.addEarlierSums
+            (
+                getProperty<scalar>("sumAlphaThetaV"),
+                getProperty<scalar>("sumAlphaV")
+            );
+        }
 
         Info<< "    " << this->name() << ": restarting with "
             << nSamples_ << " samples, <Theta> = " << ThetaMean() << endl;
@@ -56,7 +66,7 @@ Foam::functionObjects::granularTemperatureAverage::granularTemperatureAverage
     {
         missingState
         (
-            "entry sumAlphaV of"
+            "entry ThetaBatches of"
             " uniform/functionObjects/functionObjectProperties"
         );
     }
@@ -103,8 +113,6 @@ void Foam::functionObjects::granularTemperatureAverage::sample()
     const scalar sumAlphaThetaV = gSum(alphaV*tTheta().field());
     const scalar sumAlphaV = gSum(alphaV);
 
-    sumAlphaThetaV_ += sumAlphaThetaV;
-    sumAlphaV_ += sumAlphaV;
     nSamples_ += 1;
     ThetaBatches_.add(sumAlphaThetaV, sumAlphaV);
     if (windowStart_ < 0)
@@ -139,8 +147,6 @@ void Foam::functionObjects::granularTemperatureAverage::sample()
 
 void Foam::functionObjects::granularTemperatureAverage::writeState()
 {
-    setPreciseProperty("sumAlphaThetaV", sumAlphaThetaV_);
-    setPreciseProperty("sumAlphaV", sumAlphaV_);
     setPreciseProperty("nSamples", nSamples_);
     setPreciseProperty("windowStart", windowStart_);
     setPreciseProperty("ThetaBatches", ThetaBatches_.state());

@@ -35,8 +35,11 @@ Description
     batches).  All cells count (the eps_s weight makes the freeboard
     negligible).
 
-    Restart: both running sums and the sample count are kept in the
-    function-object state.
+    Restart: the batch-means state (ThetaBatches, which holds both running
+    sums), the sample count and the window start are kept in the
+    function-object state.  A state written before the standard errors
+    existed (sumAlphaThetaV and sumAlphaV alone) still restarts: its sums
+    continue the mean, the error starts afresh (with a warning).
 
 Usage
     \verbatim
@@ -81,13 +84,8 @@ class granularTemperatureAverage
         //- Granular temperature field name
         word ThetaName_;
 
-        //- sum_t sum_cells(eps_s Theta V)
-        scalar sumAlphaThetaV_;
-
-        //- sum_t sum_cells(eps_s V)
-        scalar sumAlphaV_;
-
-        //- The mean again, per sample, for its standard error
+        //- The mean sum_t sum_cells(eps_s Theta V)/sum_t sum_cells(eps_s V)
+        //  and its standard error (the one copy of the running sums)
         batchMeans ThetaBatches_;
 
         //- Time of the first sample of the window (restart state)
@@ -120,7 +118,7 @@ public:
         //- The running mean
         scalar ThetaMean() const
         {
-            return sumAlphaV_ > VSMALL ? sumAlphaThetaV_/sumAlphaV_ : 0;
+            return ThetaBatches_.value();
         }
 
         //- Read the settings

@@ -6,6 +6,7 @@
 
 #include "shearYieldRatio.H"
 #include "strictEntries.H"
+#include "bedSampler.H"
 #include "addToRunTimeSelectionTable.H"
 #include <limits>
 
@@ -44,8 +45,9 @@ void Foam::functionObjects::shearYieldRatio::writeState()
 {
     setPreciseProperty("counts", counts_);
     setPreciseProperty("nBelowOne", nBelowOne_);
-    setPreciseProperty("nBed", nBed_);
+    setPreciseProperty("nBed", nSampled_);
     setPreciseProperty("nSamples", nSamples_);
+    setProperty("RtauCells", RtauSource::cellSetNames[RtauCells_]);
 
     autoPtr<OFstream> osPtr(newFile("RtauCDF.dat", "Rtau_upper count CDF"));
     if (osPtr.valid())
@@ -66,23 +68,26 @@ Foam::functionObjects::shearYieldRatio::shearYieldRatio
 )
 :
     cohesivePhaseFunctionObject(name, runTime, dict),
+    Rtau_(),
+    RtauCells_(RtauSource::cellSet::bed),
     alphaMin_(0.05),
     RtauMin_(1e-4),
     RtauMax_(1e4),
     nBins_(80),
     nBelowOne_(0),
-    nBed_(0)
+    nSampled_(0)
 {
     read(dict);
 
     if (restartAllowed() && foundProperty("counts"))
     {
         scalarList counts(getProperty<scalarList>("counts"));
+        RtauSource::checkStoredCells(*this, dict, RtauCells_);
         if (counts.size() == counts_.size())
         {
             counts_ = counts;
             nBelowOne_ = getProperty<scalar>("nBelowOne");
-            nBed_ = getProperty<scalar>("nBed");
+            nSampled_ = getProperty<scalar>("nBed");
             nSamples_ = getProperty<scalar>("nSamples");
 
             Info<< "    " << this->name() << ": restarting with "
@@ -114,9 +119,10 @@ bool Foam::functionObjects::shearYieldRatio::read(const dictionary& dict)
 
     cohesivePhaseFunctionObject::read(dict);
 
-    readRtauEntries(dict);
+    Rtau_.read(*this, dict);
+    RtauCells_ = RtauSource::readCells(dict);
 
-    alphaMin_ = readBounded(dict, "alphaMin", 0.05, bounds(0, false, 1, true));
+    alphaMin_ = bedSampler::readAlphaMin(dict);
     RtauMin_ = readBounded(dict, "RtauMin", 1e-4, bounds::finiteAbove(0));
     RtauMax_ = readBoundedBy
     (
@@ -131,19 +137,13 @@ bool Foam::functionObjects::shearYieldRatio::read(const dictionary& dict)
         counts_.setSize(nBins_ + 2);
         counts_ = 0;
         nBelowOne_ = 0;
-        nBed_ = 0;
+        nSampled_ = 0;
         nSamples_ = 0;
     }
 
-    checkKnownEntries
-    (
-        dict,
-        wordList
-        ({
-            "alphaMin", "RtauMin", "RtauMax", "nBins", "Rtau", "tauShear",
-            "tauYield"
-        })
-    );
+    wordList own({"alphaMin", "RtauCells", "RtauMin", "RtauMax", "nBins"});
+    own.append(RtauSource::entries());
+    checkKnownEntries(dict, own);
 
     return true;
 }
@@ -155,26 +155,32 @@ void Foam::functionObjects::shearYieldRatio::sample()
     (
         getField<scalar>(alphaName_, "phase")
     );
-    const tmp<volScalarField::Internal> tRtau(Rtau());
+    const tmp<volScalarField::Internal> tRtau(Rtau_.field(*this));
 
-    const scalarField& alpha = talpha();
     const scalarField& R = tRtau();
+    const scalarField sampled
+    (
+        RtauSource::mask(RtauCells_, bedSampler::bed(talpha(), alphaMin_))
+    );
 
     const scalar logRange = Foam::log(RtauMax_/RtauMin_);
 
-    // Increments of this sample: bins, then N(R < 1), then N
-    scalarList increments(nBins_ + 4, Zero);
+    // This sample's counts: the bins, N(R < 1), N (exact in a scalar, so
+    // the reductions' order does not matter)
+    scalarList binCounts(nBins_ + 2, Zero);
+    scalar nBelowOne = 0;
+    scalar nSampled = 0;
 
-    forAll(alpha, celli)
+    forAll(sampled, celli)
     {
-        if (alpha[celli] > alphaMin_)
+        if (sampled[celli] > 0)
         {
             const scalar r = R[celli];
 
-            increments[nBins_ + 3] += 1;
+            nSampled += 1;
             if (r < 1)
             {
-                increments[nBins_ + 2] += 1;
+                nBelowOne += 1;
             }
 
             label bini = 0;
@@ -192,18 +198,20 @@ void Foam::functionObjects::shearYieldRatio::sample()
                         nBins_ - 1
                     );
             }
-            increments[bini] += 1;
+            binCounts[bini] += 1;
         }
     }
 
-    reduceList(increments);
+    reduceList(binCounts);
+    reduce(nBelowOne, sumOp<scalar>());
+    reduce(nSampled, sumOp<scalar>());
 
     forAll(counts_, bini)
     {
-        counts_[bini] += increments[bini];
+        counts_[bini] += binCounts[bini];
     }
-    nBelowOne_ += increments[nBins_ + 2];
-    nBed_ += increments[nBins_ + 3];
+    nBelowOne_ += nBelowOne;
+    nSampled_ += nSampled;
     nSamples_ += 1;
 
     Log << type() << ' ' << name() << ": F(Rtau < 1) = " << F()

@@ -18,12 +18,16 @@ Description
 
         R_tau = tau_shear / tau_yield
 
-    over the cells of the bed (eps_s > alphaMin) and all sampled times, and
-    the running fraction
+    over the sampled cells and all sampled times, and the running fraction
 
         F = N(R_tau < 1) / N
 
-    with N the number of (cell, sample) pairs in the bed.  F is the regime
+    with N the number of sampled (cell, sample) pairs.  The sampled cells
+    are set by the entry \c RtauCells: \c bed (default), the cells of the
+    bed (eps_s > alphaMin), or \c all, every cell of the mesh (the study
+    says "all cells in the simulation region" for F, and leaves out
+    eps_s <= 0.05 from its eps_s distribution: which one it means for F
+    is unsettled).  F is the regime
     indicator of Askarishahi, Salehi & Radl (2022): F <= 0.8 bubbling,
     F >= 0.8 bubbling-clustering, F ~ 1 bubble-less expansion.  Counts are
     per cell, not volume weighted ("fraction of cells"), as in the study.
@@ -31,7 +35,8 @@ Description
     R_tau is the registered field Rtau.<phase> (kept up to date every time
     step by the cohesiveKineticTheory model), or, when both entries
     \c tauShear and \c tauYield are given, R_tau = tauShear/tauYield computed
-    from those fields (tauYield <= 0 gives an R_tau in the overflow bin).
+    from those fields (tauYield <= 0 gives an R_tau in the overflow bin);
+    see RtauSource.
 
     Histogram: nBins logarithmically spaced bins on [RtauMin, RtauMax] plus
     an underflow (R_tau < RtauMin) and an overflow (R_tau >= RtauMax) bin.
@@ -42,8 +47,11 @@ Description
     - RtauCDF.dat (write times, end): \c # Rtau_upper count CDF, first row
       the underflow (upper edge RtauMin), last the overflow (upper edge inf)
 
-    Restart: counts, N(R_tau<1), N and the number of samples are kept in the
-    function-object state (uniform/functionObjects/functionObjectProperties).
+    Restart: counts, N(R_tau<1), N (entry nBed, whatever RtauCells), the
+    number of samples and RtauCells are kept in the function-object state
+    (uniform/functionObjects/functionObjectProperties); a restart with
+    another RtauCells is a fatal error (a state without RtauCells was
+    written before the entry existed: bed).
 
 Usage
     \verbatim
@@ -55,6 +63,7 @@ Usage
         Rtau        Rtau.particles; // default Rtau.<phase>
         // tauShear tauShear.particles; tauYield tauYield.particles;
         alphaMin    0.05;           // bed cells: eps_s > alphaMin, [0, 1)
+        RtauCells   bed;            // bed or all: the cells F samples
         RtauMin     1e-4;           // > 0
         RtauMax     1e4;            // > RtauMin
         nBins       80;             // [1, 100000]
@@ -71,6 +80,7 @@ SourceFiles
 #define functionObjects_shearYieldRatio_H
 
 #include "cohesivePhaseFunctionObject.H"
+#include "RtauSource.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -89,6 +99,12 @@ class shearYieldRatio
 {
     // Private Data
 
+        //- Where R_tau comes from
+        RtauSource Rtau_;
+
+        //- The cells F samples
+        RtauSource::cellSet RtauCells_;
+
         //- Bed threshold
         scalar alphaMin_;
 
@@ -103,8 +119,8 @@ class shearYieldRatio
         //- Number of (cell, sample) pairs with R_tau < 1
         scalar nBelowOne_;
 
-        //- Number of (cell, sample) pairs in the bed
-        scalar nBed_;
+        //- Number of sampled (cell, sample) pairs
+        scalar nSampled_;
 
 
     // Private Member Functions
@@ -140,7 +156,7 @@ public:
         //- F(R_tau < 1) so far
         scalar F() const
         {
-            return nBed_ > 0 ? nBelowOne_/nBed_ : 0;
+            return nSampled_ > 0 ? nBelowOne_/nSampled_ : 0;
         }
 
         //- Read the settings
