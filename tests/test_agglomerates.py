@@ -459,6 +459,31 @@ def test_restart_equals_uninterrupted(site_foam: Runner, tracked: Path) -> None:
     assert "functionObjectProperties" in text and "restartOnRestart" in text
 
 
+def test_restart_after_the_window(site_foam: Runner, tracked: Path) -> None:
+    """timeEnd 2, the case written every step, a restart from 4: OpenFOAM's
+    timeControl calls no execute() after timeEnd, so the state fields of
+    times 3 to 5 are never written; the window closed before the start,
+    so no sample is lost and the restart must go on (it used to stop,
+    'the stored state of the earlier samples (field
+    agglomerates:trackID) is missing')."""
+    case = clone(tracked, tracked.parent / "window")
+    path = case / "system/controlDict"
+    path.write_text(path.read_text().replace("writeField true;", "timeEnd 2;"))
+    site_foam(["Test-agglomerates"], cwd=case, log="log.run1")
+    assert (case / "2/agglomerates:trackID").is_file()
+    assert not (case / "4/agglomerates:trackID").exists()
+    _, rows = read_dat(case / "postProcessing/agglomerates/0/agglomerates.dat")
+    assert [r[0] for r in rows] == ["1", "2"]
+
+    _set_control(case, startTime="4")
+    proc = site_foam(["Test-agglomerates"], cwd=case, log="log.run2", check=False)
+    text = proc.stdout + proc.stderr
+    assert proc.returncode == 0, text[-2000:]
+    assert (case / "5").is_dir()
+    # nothing sampled after the window
+    assert not (case / "postProcessing/agglomerates/4/agglomerates.dat").exists()
+
+
 @pytest.mark.parametrize(
     ("args", "named"),
     [

@@ -55,11 +55,16 @@ bool Foam::functionObjects::cohesivePhaseFunctionObject::restartAllowed() const
 bool Foam::functionObjects::cohesivePhaseFunctionObject::stateRequired() const
 {
     const Time& runTime = time();
+    const scalar start = runTime.startTime().value();
+    const scalar tol = 0.5e-6*runTime.deltaTValue();
 
+    // Not at or after timeEnd: the window is closed, no sample follows (and
+    // OpenFOAM's timeControl has called no execute() after timeEnd, so the
+    // state fields of the later write times were never written)
     return
         restartAllowed()
-     && runTime.startTime().value()
-      > timeStart_ + 0.5e-6*runTime.deltaTValue();
+     && start > timeStart_ + tol
+     && start < timeEnd_ - tol;
 }
 
 

@@ -40,6 +40,7 @@ Description
       starts after timeStart without the stored state is a fatal error
       naming the missing file (the averages would silently lose the earlier
       samples); \c restartOnRestart true starts them afresh on purpose.
+      A restart at or after timeEnd needs none (no sample follows).
 
     All reductions are global (gSum, reduce, listCombineGather), so serial
     and decomposed runs give the same statistics up to round-off.
@@ -182,8 +183,9 @@ protected:
         virtual void writeState() = 0;
 
         //- Is a stored state required?  On a restart (not postProcess, not
-        //  restartOnRestart) that starts after timeStart, the samples of
-        //  the window before the start time live only in the stored state
+        //  restartOnRestart) that starts inside the window, after
+        //  timeStart and before timeEnd, the samples of the window before
+        //  the start time live only in the stored state
         bool stateRequired() const;
 
         //- FatalIOError for a required state that is missing: \p what
