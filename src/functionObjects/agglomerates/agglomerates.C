@@ -999,12 +999,16 @@ void Foam::functionObjects::agglomerates::sample()
 
     nSamples_ += 1;
 
+    const scalar solidsFraction =
+        solidsTotal > VSMALL ? Vssum/solidsTotal : 0;
+    const scalar meanD = nRegions ? sum(diameters)/nRegions : 0;
+
     const scalarList values
     ({
         scalar(nRegions),
-        solidsTotal > VSMALL ? Vssum/solidsTotal : 0,
+        solidsFraction,
         volumeTotal > VSMALL ? Vsum/volumeTotal : 0,
-        nRegions ? sum(diameters)/nRegions : 0,
+        meanD,
         nRegions ? max(diameters) : 0,
         nLocation[0],
         nLocation[1],
@@ -1018,8 +1022,9 @@ void Foam::functionObjects::agglomerates::sample()
     });
 
     Log << type() << ' ' << name() << ": " << nRegions
-        << " agglomerates holding " << values[1] << " of the solids, mean d "
-        << values[3] << " d_p, " << nBorn << " born, " << endedIds.size()
+        << " agglomerates holding " << solidsFraction
+        << " of the solids, mean d " << meanD << " d_p, " << nBorn
+        << " born, " << endedIds.size()
         << " ended" << endl;
 
     writeSeries
