@@ -65,10 +65,10 @@ Description
     - OpenFOAM's timeControl already wraps every object whose dictionary
       has timeStart/timeEnd or an execute/writeControl (all templates do),
       but its window is [timeStart - deltaT/2, timeEnd + deltaT/2]
-      (timeControl::active()): it would sample a step up to half a step
-      before timeStart (and in postProcess, where deltaT is the spacing of
-      the saved times, a saved time up to half that spacing before it).
-      Ours is the closed window to round-off (5e-7 deltaT), and timeStart
+      (timeControl::active()): alone, it would sample a step up to half a
+      step before timeStart or after timeEnd (with an adjustable time
+      step, a different set of steps than the entries say).  Ours is the
+      closed window to round-off (5e-7 deltaT), and timeStart
       also decides whether a restart needs the stored state
       (stateRequired()); execute() guards against a second sample in one
       time step.  So the window stays ours, inside the stock one.
