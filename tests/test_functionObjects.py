@@ -306,7 +306,16 @@ def test_bed_statistics_and_regime(site_foam: Runner, synthetic: Path) -> None:
     post(site_foam, synthetic, "fluidizationRegime")
     header, rows = read_dat(out(synthetic, "fluidizationRegime", "regime.dat"))
     assert header[:3] == ["time", "regime", "F_Rtau_lt_1"]
-    # F = 1 after the first sample, but the bed moves: not bubble-less
+    # the whole bed rises (u_y 3 and 1 with eps_s 0.5 and 0.25): its centre
+    # of mass at sum(eps_s u_y V)/sum(eps_s V) = 1.75/0.75, a lifted plug
+    lift = float(rows[-1][header.index("liftVelocity")])
+    assert lift == pytest.approx(1.75 / 0.75, rel=1e-10)
+    assert {r[1] for r in rows} == {"liftedPlug"}
+    # with the lift-off test out of reach, F decides: 1 after the first
+    # sample, but the bed moves: not bubble-less; then F = 0.5
+    func = "fluidizationRegime(liftVelocityMax=100)"
+    post(site_foam, synthetic, func)
+    header, rows = read_dat(out(synthetic, func, "regime.dat"))
     assert rows[0][1] == "bubblingClustering"
     assert rows[-1][1] == "bubbling"  # F = 0.5
     assert float(rows[-1][3]) == pytest.approx(0.125, rel=1e-10)  # eps_s std
@@ -317,8 +326,15 @@ def test_bed_statistics_and_regime(site_foam: Runner, synthetic: Path) -> None:
     [
         (0.5, [0, 0, 0], -1.0, "bubblelessExpansion"),
         (0.5, [0, 0, 0], -5.0, "stationary"),
-        (0.5, [0, 0.5, 0], -1.0, "bubblingClustering"),
-        (3.0, [0, 0.5, 0], -1.0, "bubbling"),
+        # moving sideways: the bed stays, it is not at rest
+        (0.5, [0.5, 0, 0], -1.0, "bubblingClustering"),
+        (3.0, [0.5, 0, 0], -1.0, "bubbling"),
+        # rising as one body (against g = (0 -9.81 0)), slowly or fast,
+        # tensile or not: a lifted plug
+        (0.5, [0, 0.006, 0], -1.0, "liftedPlug"),
+        (0.5, [0, 0.5, 0], -5.0, "liftedPlug"),
+        # falling: no plug lifting off
+        (3.0, [0, -0.5, 0], -1.0, "bubbling"),
     ],
 )
 def test_regime_classes(
@@ -342,6 +358,60 @@ def test_regime_classes(
     assert [r[1] for r in rows] == [expected, expected]
     tensile = float(rows[-1][header.index("tensileCellFraction")])
     assert tensile == (1.0 if ptensile < -4 else 0.0)
+    # the centre of mass moves with the uniform bed; one eps_s band holds it
+    lift = float(rows[-1][header.index("liftVelocity")])
+    assert lift == pytest.approx(u[1], rel=1e-10, abs=1e-15)
+    assert float(rows[-1][header.index("bandFraction")]) == 1.0
+
+
+@pytest.mark.parametrize(
+    ("uniform", "width", "expected"),
+    [
+        # 3600 of the 6000 equal cells at eps_s 0.41, the rest at 0.55:
+        # bandFraction 0.6 exactly, at bandFractionMin; one cell fewer, under
+        (3600, 0.03, "bubblelessExpansion"),
+        (3599, 0.03, "bubblingClustering"),
+        # a band wide enough for both values: 1
+        (3599, 0.15, "bubblelessExpansion"),
+    ],
+)
+def test_band_fraction_decides_uniformity(
+    site_foam: Runner,
+    meshed_bed: Path,
+    tmp_path: Path,
+    uniform: int,
+    width: float,
+    expected: str,
+) -> None:
+    """bandFraction: the largest share of the bed volume in one eps_s band,
+    pooled over the samples; the bubble-less test is inclusive, here and in
+    the Python rule."""
+    from cohesivefoam.regimes import Evidence, Thresholds, classify
+
+    case = clone(meshed_bed, tmp_path / "band")
+    cells = np.arange(NCELLS)
+    for t in ("1", "2"):
+        write_field(case, t, "alpha.particles", np.where(cells < uniform, 0.41, 0.55))
+        write_field(case, t, "U.particles", [0, 0, 0], "[0 1 -1 0 0 0 0]")
+        write_field(case, t, "Rtau.particles", 0.5)
+    # every cell is emulsion: alphaBed = alphaEmulsion
+    func = f"fluidizationRegime(bandWidth={width})"
+    post(site_foam, case, func)
+    header, rows = read_dat(out(case, func, "regime.dat"))
+    row = dict(zip(header, rows[-1], strict=True))
+    band = float(row["bandFraction"])
+    wanted = 1.0 if width > 0.14 else uniform / NCELLS
+    assert band == pytest.approx(wanted, rel=1e-11)
+    assert row["regime"] == expected, row
+    names = ("alphaBed", "alphaEmulsion", "alphaSpread", "meanSolidsSpeed")
+    evidence = Evidence(
+        F_Rtau_lt_1=1.0,
+        tensileCellFraction=0.0,
+        bandFraction=uniform / NCELLS if width < 0.1 else 1.0,
+        liftVelocity=0.0,
+        **{n: float(row[n]) for n in names},
+    )
+    assert classify(evidence, Thresholds(bandWidth=width)).regime == expected
 
 
 @pytest.mark.parametrize(
@@ -393,7 +463,14 @@ def test_regime_thresholds_are_inclusive(
     assert float(row["tensileCellFraction"]) == pytest.approx(
         tensile / NCELLS, rel=1e-11
     )
-    names = ("alphaBed", "alphaEmulsion", "alphaSpread", "meanSolidsSpeed")
+    names = (
+        "alphaBed",
+        "alphaEmulsion",
+        "alphaSpread",
+        "meanSolidsSpeed",
+        "bandFraction",
+        "liftVelocity",
+    )
     evidence = Evidence(
         F_Rtau_lt_1=below / NCELLS,
         tensileCellFraction=tensile / NCELLS,
@@ -712,7 +789,7 @@ def test_restart_continuity(
     # Up to T/2 both runs are the same computation: identical state
     a, b = state_numbers(full, "0.005"), state_numbers(halves, "0.005")
     # 12 entries of the objects, 9 of each of the 6 batch-means states
-    assert set(a) == set(b) and len(a) == 66, sorted(a)
+    assert set(a) == set(b) and len(a) == 75, sorted(a)
     for key in a:
         np.testing.assert_array_equal(b[key], a[key], err_msg=key)
 

@@ -76,12 +76,16 @@ UNIFORM = {
     "alphaEmulsion": 0.41,
     "alphaSpread": 0.01,
     "meanSolidsSpeed": 1e-4,
+    "bandFraction": 0.83,
+    "liftVelocity": 0.0,
 }
 BUBBLY = {
     "alphaBed": 0.45,
     "alphaEmulsion": 0.55,
     "alphaSpread": 0.15,
     "meanSolidsSpeed": 0.05,
+    "bandFraction": 0.2,
+    "liftVelocity": -1e-3,
 }
 
 
@@ -153,6 +157,7 @@ def test_classifier_uniformity_thresholds() -> None:
         "alphaBed": 0.5,
         "alphaEmulsion": 0.5 + tol,
         "alphaSpread": 0.01,
+        "bandFraction": 0.9,
     }
     assert classify(Evidence(meanSolidsSpeed=0.0, **e), th).regime == (
         "bubblelessExpansion"
@@ -163,26 +168,73 @@ def test_classifier_uniformity_thresholds() -> None:
         assert classify(Evidence(meanSolidsSpeed=speed, **e), tighter).regime == (
             "bubblingClustering"
         )
-    # the eps_s spread is the other uniformity criterion
-    spread = {
+    # the band fraction is the other uniformity criterion, inclusive
+    band = {
         "F_Rtau_lt_1": 1.0,
         "alphaBed": 0.41,
         "alphaEmulsion": 0.41,
         "meanSolidsSpeed": 0.0,
     }
-    assert classify(Evidence(alphaSpread=T.alphaSpreadMax, **spread)).regime == (
+    fmin = T.bandFractionMin
+    assert classify(Evidence(bandFraction=fmin, alphaSpread=0.02, **band)).regime == (
         "bubblelessExpansion"
     )
-    assert classify(Evidence(alphaSpread=up(T.alphaSpreadMax), **spread)).regime == (
+    below = Evidence(bandFraction=down(fmin), alphaSpread=0.02, **band)
+    assert classify(below).regime == "bubblingClustering"
+    # the pooled spread: off by default (1), a criterion when set
+    spread = dict(band, bandFraction=1.0)
+    tight = Thresholds(alphaSpreadMax=0.03)
+    assert classify(Evidence(alphaSpread=0.5, **spread)).regime == (
+        "bubblelessExpansion"
+    )
+    assert classify(Evidence(alphaSpread=0.03, **spread), tight).regime == (
+        "bubblelessExpansion"
+    )
+    assert classify(Evidence(alphaSpread=up(0.03), **spread), tight).regime == (
         "bubblingClustering"
     )
+
+
+def test_classifier_lifted_plug_comes_first() -> None:
+    """A bed whose centre of mass rises at liftVelocityMax or faster is a
+    liftedPlug whatever the rest (inclusive); a measured slower rise, or a
+    fall, is not; without the measurement it is not tested."""
+    lift = T.liftVelocityMax
+    for bed in (UNIFORM, BUBBLY):
+        at = classify(Evidence(F_Rtau_lt_1=1.0, **dict(bed, liftVelocity=lift)))
+        assert at.regime == "liftedPlug", at.reasons
+        below = dict(bed, liftVelocity=down(lift))
+        assert classify(Evidence(F_Rtau_lt_1=1.0, **below)).regime != "liftedPlug"
+    tensile = dict(UNIFORM, liftVelocity=lift, tensileCellFraction=1.0)
+    assert classify(Evidence(F_Rtau_lt_1=1.0, **tensile)).regime == "liftedPlug"
+    none = classify(Evidence(F_Rtau_lt_1=1.0, **dict(UNIFORM, liftVelocity=None)))
+    assert none.regime == "bubblelessExpansion"
+    assert any("liftedPlug not tested" in r for r in none.reasons)
+    with pytest.raises(regimes.ThresholdError, match="liftVelocityMax > 0"):
+        Thresholds(liftVelocityMax=0.0)
+    with pytest.raises(regimes.ThresholdError, match="whole number of eps_s bins"):
+        Thresholds(bandWidth=0.025)
+
+
+def test_band_fraction_of_a_histogram() -> None:
+    """The largest share of the bed cells in one band of whole 0.01 bins."""
+    upper = np.round(np.arange(1, 101) * 0.01, 2)
+    counts = np.zeros(100)
+    counts[0] = 1000  # eps_s <= 0.01: freeboard, not bed
+    counts[40:42] = 40  # (0.40, 0.42]: 80 cells
+    counts[39] = counts[42] = 5
+    counts[60] = 10  # a dense cluster
+    assert regimes.band_fraction(upper, counts) == pytest.approx(85 / 100)
+    assert regimes.band_fraction(upper, counts, 0.01) == pytest.approx(40 / 100)
+    assert regimes.band_fraction(upper, counts, 0.04) == pytest.approx(90 / 100)
+    assert regimes.band_fraction(upper, np.zeros(100)) is None
 
 
 def test_classifier_unmeasured_uniformity_is_not_bubbleless() -> None:
     """A criterion without its evidence is not met; the reasons say which."""
     c = classify(Evidence(F_Rtau_lt_1=1.0))
     assert c.regime == "bubblingClustering"
-    assert any("alphaSpread not measured" in r for r in c.reasons)
+    assert any("bandFraction not measured" in r for r in c.reasons)
     assert any("meanSolidsSpeed not measured" in r for r in c.reasons)
 
 
@@ -341,7 +393,7 @@ def test_alpha_spread_separates_uniform_and_bubbling_beds() -> None:
     assert s_narrow == pytest.approx(np.sqrt(0.2) * 0.02)
     # uniform over 0.10 to 0.60: about 0.5 / sqrt(12)
     assert s_wide == pytest.approx(0.5 / np.sqrt(12), rel=0.01)
-    assert s_narrow <= T.alphaSpreadMax < s_wide
+    assert s_narrow <= 0.03 < s_wide
 
 
 def test_fraction_from_series_instantaneous_and_cumulative() -> None:
@@ -978,6 +1030,7 @@ def test_plots(tmp_path: Path) -> None:
         "bubbling-clustering",
         "bubble-less expansion",
         "stationary",
+        "lifted plug (no regime)",
         "failed",
     ]
     # one marker per point

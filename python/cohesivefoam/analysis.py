@@ -43,6 +43,10 @@ class CaseResult:
     meanSolidsSpeed: float | None = None
     tensileToCompressive: float | None = None
     tensileCellFraction: float | None = None
+    #: largest fraction of the bed in one eps_s band (regimes.band_fraction)
+    bandFraction: float | None = None
+    #: upward velocity of the solids' centre of mass [m/s] (regime.dat)
+    liftVelocity: float | None = None
     Theta_mean: float | None = None
     variance_axial: float | None = None
     variance_lateral: float | None = None
@@ -229,6 +233,14 @@ def analyse_case(
                     t.alphaMin,
                 )
             )
+            r.bandFraction = _finite(
+                regimes.band_fraction(
+                    alpha_cdf.column("alpha_upper"),
+                    alpha_cdf.column("count"),
+                    t.bandWidth,
+                    t.alphaMin,
+                )
+            )
 
         guarded("alphaCDF.dat", _spread)
 
@@ -278,9 +290,21 @@ def analyse_case(
         r.reasons = [
             f"last line of {regime_table.sources[-1]} (time {last.get('time')})"
         ]
-        for name in ("alphaSpread", "tensileCellFraction"):
+        for name in (
+            "alphaSpread",
+            "tensileCellFraction",
+            "bandFraction",
+            "liftVelocity",
+        ):
             if name in last:
                 setattr(r, name, _finite(float(last[name])))
+        for name in ("liftVelocity",):
+            se = _finite(float(last.get(f"{name}_stdErr", "nan")))
+            if se is not None:
+                r.standard_errors[name] = se
+            drift = _finite(float(last.get(f"{name}_drift", "nan")))
+            if drift is not None:
+                r.drifts[name] = drift
         # The decider's time averages carry their standard errors: they
         # replace the other objects' figures (the same definitions)
         if "F_stdErr" in last:
@@ -319,6 +343,8 @@ def analyse_case(
             alphaSpread=r.alphaSpread,
             meanSolidsSpeed=r.meanSolidsSpeed,
             tensileCellFraction=r.tensileCellFraction,
+            bandFraction=r.bandFraction,
+            liftVelocity=r.liftVelocity,
         ),
         t,
     )

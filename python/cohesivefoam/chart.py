@@ -274,6 +274,7 @@ REGIME_COLOURS = {
     "bubblingClustering": "tab:orange",
     "bubblelessExpansion": "tab:green",
     "stationary": "tab:red",
+    "liftedPlug": "tab:brown",
 }
 MARKERS = "osD^v<>ph*"
 #: sideways factor between points drawn at the same position

@@ -10,11 +10,14 @@ other function objects wrote; the C++
 (``src/functionObjects/fluidizationRegime``) is the reference.  Applied in
 this order:
 
+0. liftedPlug: ``liftVelocity >= liftVelocityMax`` (the bed rises out of
+   the domain as one body: no fluidization regime);
 1. stationary: ``tensileCellFraction >= tensileFractionStationary`` and
    ``meanSolidsSpeed <= speedMax``;
-2. bubblelessExpansion: ``F >= FBubbleless``, ``alphaSpread <=
-   alphaSpreadMax``, ``|alphaBed - alphaEmulsion| <= alphaDifferenceMax`` and
-   ``meanSolidsSpeed <= speedMax``;
+2. bubblelessExpansion: ``F >= FBubbleless``, ``bandFraction >=
+   bandFractionMin``, ``alphaSpread <= alphaSpreadMax``, ``|alphaBed -
+   alphaEmulsion| <= alphaDifferenceMax`` and ``meanSolidsSpeed <=
+   speedMax``;
 3. bubblingClustering: ``F >= FBubbling``;
 4. bubbling otherwise.
 
@@ -23,8 +26,10 @@ criterion it bounds (F = FBubbling is bubblingClustering).  A criterion
 whose evidence was not measured is not met, as in the function object,
 which counts no tensile cells when the pressure fields are absent; the
 reasons name what was missing.  bedStatistics.dat has no tensile-cell
-fraction, so without regime.dat "stationary" cannot be decided (the
-reasons say so).  The study's criteria: docs/reference-case.md.
+fraction and no lift velocity, so without regime.dat "stationary" and
+"liftedPlug" cannot be decided (the reasons say so); the band fraction is
+then taken from bedStatistics' alphaCDF (cell counts, not volumes:
+:func:`band_fraction`).  The study's criteria: docs/reference-case.md.
 """
 
 from __future__ import annotations
@@ -41,8 +46,13 @@ REGIMES: tuple[str, ...] = (
     "bubblingClustering",
     "bubblelessExpansion",
     "stationary",
+    "liftedPlug",
 )
 UNKNOWN = "unknown"
+
+#: Width of the eps_s bins of the histograms (fluidizationRegime's and
+#: bedStatistics' alphaCDF)
+BIN_WIDTH = 0.01
 
 ArrayLike = npt.ArrayLike
 
@@ -53,10 +63,13 @@ class Thresholds:
 
     FBubbling: float = 0.8
     FBubbleless: float = 0.98
-    alphaSpreadMax: float = 0.03
+    bandWidth: float = 0.03
+    bandFractionMin: float = 0.6
+    alphaSpreadMax: float = 1.0
     alphaDifferenceMax: float = 0.01
     speedMax: float = 0.01
     tensileFractionStationary: float = 0.5
+    liftVelocityMax: float = 0.005
     alphaMin: float = 0.05
 
     #: valid range of each threshold, inclusive, as the function object
@@ -64,10 +77,13 @@ class Thresholds:
     RANGES: ClassVar[dict[str, tuple[float, float]]] = {
         "FBubbling": (0.0, 1.0),
         "FBubbleless": (0.0, 1.0),
+        "bandWidth": (BIN_WIDTH, 1.0),
+        "bandFractionMin": (0.0, 1.0),
         "alphaSpreadMax": (0.0, 1.0),
         "alphaDifferenceMax": (0.0, 1.0),
         "speedMax": (0.0, math.inf),
         "tensileFractionStationary": (0.0, 1.0),
+        "liftVelocityMax": (0.0, math.inf),
         "alphaMin": (0.0, 1.0),
     }
 
@@ -79,6 +95,20 @@ class Thresholds:
                 raise ThresholdError(
                     name, f"{name} = {value:g} is out of range: valid is {bound}"
                 )
+        bins = self.bandWidth / BIN_WIDTH
+        if abs(bins - round(bins)) > 1e-6:
+            raise ThresholdError(
+                "bandWidth",
+                f"bandWidth = {self.bandWidth:g} is not a whole number of eps_s "
+                f"bins: valid is a multiple of {BIN_WIDTH:g}, "
+                f"{BIN_WIDTH:g} <= bandWidth <= 1",
+            )
+        if self.liftVelocityMax <= 0.0:
+            raise ThresholdError(
+                "liftVelocityMax",
+                f"liftVelocityMax = {self.liftVelocityMax:g} is out of range: "
+                "valid is liftVelocityMax > 0 and finite",
+            )
         if self.alphaMin >= 1.0:
             raise ThresholdError(
                 "alphaMin", f"alphaMin = {self.alphaMin:g}: valid is [0, 1)"
@@ -112,6 +142,8 @@ class Evidence:
     alphaSpread: float | None = None
     meanSolidsSpeed: float | None = None
     tensileCellFraction: float | None = None
+    bandFraction: float | None = None
+    liftVelocity: float | None = None
 
 
 @dataclass
@@ -137,6 +169,15 @@ def classify(
     F = e.F_Rtau_lt_1
     if F is None or not np.isfinite(F):
         return Classification(UNKNOWN, ["F(R_tau < 1) not available"])
+    lift = e.liftVelocity
+    if lift is None or not math.isfinite(lift):
+        why_lift = "liftVelocity not measured: liftedPlug not tested"
+    elif lift >= t.liftVelocityMax:
+        return Classification(
+            "liftedPlug", [f"liftVelocity = {lift:.4g} >= {t.liftVelocityMax:g}"]
+        )
+    else:
+        why_lift = f"liftVelocity = {lift:.4g} < {t.liftVelocityMax:g}"
     speed = None if e.meanSolidsSpeed is None else abs(e.meanSolidsSpeed)
     at_rest, why_rest = _at_most("meanSolidsSpeed", speed, t.speedMax)
 
@@ -151,16 +192,27 @@ def classify(
             f"{'>=' if tension else '<'} {t.tensileFractionStationary:g}"
         )
     if tension and at_rest:
-        return Classification("stationary", [why_tension, why_rest])
+        return Classification("stationary", [why_lift, why_tension, why_rest])
 
-    reasons = [why_tension]
+    reasons = [why_lift, why_tension]
     if F >= t.FBubbleless:
         diff = (
             None
             if e.alphaBed is None or e.alphaEmulsion is None
             else abs(e.alphaBed - e.alphaEmulsion)
         )
+        band = e.bandFraction
+        if band is None or not math.isfinite(band):
+            band_check = (False, "bandFraction not measured")
+        else:
+            narrow = band >= t.bandFractionMin
+            band_check = (
+                narrow,
+                f"bandFraction = {band:.4g} {'>=' if narrow else '<'} "
+                f"{t.bandFractionMin:g}",
+            )
         checks = [
+            band_check,
             _at_most("alphaSpread", e.alphaSpread, t.alphaSpreadMax),
             _at_most("|alphaBed - alphaEmulsion|", diff, t.alphaDifferenceMax),
             (at_rest, why_rest),
@@ -268,3 +320,30 @@ def alpha_spread(
     centres = 0.5 * (lower[keep] + u[keep])
     mean = float((w * centres).sum() / w.sum())
     return float(np.sqrt((w * (centres - mean) ** 2).sum() / w.sum()))
+
+
+def band_fraction(
+    upper: ArrayLike,
+    counts: ArrayLike,
+    band_width: float = 0.03,
+    alpha_min: float = 0.05,
+) -> float | None:
+    """The largest fraction of the bed cells in one eps_s band of
+    ``band_width`` (whole bins), from an alphaCDF histogram of bins of
+    :data:`BIN_WIDTH` from 0 (bed: bins whose lower edge is at least
+    ``alpha_min``).  fluidizationRegime's bandFraction weighs the cells by
+    volume; on a uniform mesh the two are the same."""
+    u = np.asarray(upper, dtype=np.float64)
+    n = np.asarray(counts, dtype=np.float64)
+    if u.size == 0:
+        return None
+    lower = np.concatenate(([0.0], u[:-1]))
+    w = np.where(lower >= alpha_min - 1e-12, n, 0.0)
+    total = w.sum()
+    if total <= 0:
+        return None
+    width = int(round(band_width / BIN_WIDTH))
+    if width >= w.size:
+        return 1.0
+    sums = np.convolve(w, np.ones(width), mode="valid")
+    return float(sums.max() / total)

@@ -38,6 +38,7 @@ STYLE: dict[str, tuple[str, str, str]] = {
     "bubblingClustering": ("s", "tab:orange", "bubbling-clustering"),
     "bubblelessExpansion": ("^", "tab:green", "bubble-less expansion"),
     "stationary": ("X", "tab:red", "stationary"),
+    "liftedPlug": ("P", "tab:brown", "lifted plug (no regime)"),
     UNKNOWN: ("d", "tab:gray", "unknown"),
     "failed": ("x", "black", "failed"),
     "unfinished": ("+", "tab:purple", "unfinished"),

@@ -32,7 +32,12 @@ Foam::functionObjects::fluidizationRegime::regimeNames
     { regime::bubblingClustering, "bubblingClustering" },
     { regime::bubblelessExpansion, "bubblelessExpansion" },
     { regime::stationary, "stationary" },
+    { regime::liftedPlug, "liftedPlug" },
 });
+
+
+// The bins of bedStatistics' alphaCDF
+const Foam::scalar Foam::functionObjects::fluidizationRegime::binWidth = 0.01;
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -51,7 +56,33 @@ Foam::functionObjects::fluidizationRegime::currentEvidence() const
     e.alphaEmulsion = alphaEmulsionBatches_.value();
     e.meanSolidsSpeed = speedBatches_.value();
     e.tensileCellFraction = tensileBatches_.value();
+    e.bandFraction = bandFraction();
+    e.liftVelocity = liftBatches_.value();
     return e;
+}
+
+
+Foam::scalar Foam::functionObjects::fluidizationRegime::bandFraction() const
+{
+    const scalar total = sum(alphaHistogram_);
+    if (total <= VSMALL)
+    {
+        return 0;
+    }
+
+    const label width = label(std::round(bandWidth_/binWidth));
+    scalar best = 0;
+    for (label first = 0; first + width <= alphaHistogram_.size(); ++first)
+    {
+        scalar inBand = 0;
+        for (label i = first; i < first + width; ++i)
+        {
+            inBand += alphaHistogram_[i];
+        }
+        best = max(best, inBand);
+    }
+
+    return best/total;
 }
 
 
@@ -61,6 +92,12 @@ Foam::functionObjects::fluidizationRegime::classify
     const evidence& e
 ) const
 {
+    // First: a bed rising out of the domain is in no fluidization regime
+    if (e.liftVelocity >= liftVelocityMax_)
+    {
+        return regime::liftedPlug;
+    }
+
     if
     (
         e.tensileCellFraction >= tensileFractionStationary_
@@ -73,6 +110,7 @@ Foam::functionObjects::fluidizationRegime::classify
     if
     (
         e.F >= FBubbleless_
+     && e.bandFraction >= bandFractionMin_
      && e.alphaSpread <= alphaSpreadMax_
      && mag(e.alphaBed - e.alphaEmulsion) <= alphaDifferenceMax_
      && e.meanSolidsSpeed <= speedMax_
@@ -143,10 +181,15 @@ Foam::functionObjects::fluidizationRegime::fluidizationRegime
     bed_(),
     FBubbling_(0.8),
     FBubbleless_(0.98),
-    alphaSpreadMax_(0.03),
+    alphaSpreadMax_(1),
     alphaDifferenceMax_(0.01),
     speedMax_(0.01),
     tensileFractionStationary_(0.5),
+    bandWidth_(0.03),
+    bandFractionMin_(0.6),
+    liftVelocityMax_(0.005),
+    up_(Zero),
+    alphaHistogram_(label(std::round(1/binWidth)), Zero),
     alphaMean_(0),
     alphaM2_(0),
     FBatches_(),
@@ -154,6 +197,7 @@ Foam::functionObjects::fluidizationRegime::fluidizationRegime
     alphaEmulsionBatches_(),
     speedBatches_(),
     tensileBatches_(),
+    liftBatches_(),
     windowStart_(-1),
     lastRegime_(-1)
 {
@@ -173,6 +217,30 @@ Foam::functionObjects::fluidizationRegime::fluidizationRegime
         nSamples_ = getProperty<scalar>("nSamples");
         windowStart_ = getProperty<scalar>("windowStart", -1);
         readSumsState();
+
+        // Added later than the rest of the state: an older state restarts
+        // them afresh (readBatchState warns for liftBatches)
+        readBatchState("liftBatches", liftBatches_);
+        if (foundProperty("alphaHistogram"))
+        {
+            const scalarList h(getProperty<scalarList>("alphaHistogram"));
+            if (h.size() != alphaHistogram_.size())
+            {
+                FatalErrorInFunction
+                    << type() << " '" << this->name() << "': the stored"
+                    << " alphaHistogram has " << h.size() << " bins, not "
+                    << alphaHistogram_.size() << exit(FatalError);
+            }
+            alphaHistogram_ = h;
+        }
+        else
+        {
+            WarningInFunction
+                << type() << " '" << this->name() << "': the state has no"
+                << " alphaHistogram (written before it existed):"
+                << " bandFraction covers the samples from this restart on"
+                << endl;
+        }
 
         Info<< "    " << this->name() << ": restarting with "
             << nSamples_ << " samples" << endl;
@@ -211,7 +279,7 @@ bool Foam::functionObjects::fluidizationRegime::read(const dictionary& dict)
         " (FBubbling)"
     );
     alphaSpreadMax_ =
-        readBounded(dict, "alphaSpreadMax", 0.03, bounds(0, false, 1, false));
+        readBounded(dict, "alphaSpreadMax", 1, bounds(0, false, 1, false));
     alphaDifferenceMax_ = readBounded
     (
         dict, "alphaDifferenceMax", 0.01, bounds(0, false, 1, false)
@@ -221,12 +289,28 @@ bool Foam::functionObjects::fluidizationRegime::read(const dictionary& dict)
     (
         dict, "tensileFractionStationary", 0.5, bounds(0, false, 1, false)
     );
+    bandWidth_ =
+        readBounded(dict, "bandWidth", 0.03, bounds(binWidth, false, 1, false));
+    if (mag(bandWidth_/binWidth - std::round(bandWidth_/binWidth)) > 1e-6)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'bandWidth' = " << bandWidth_ << " in " << dict.name()
+            << " is not a whole number of eps_s bins: valid is a multiple of "
+            << binWidth << ", " << binWidth << " <= bandWidth <= 1"
+            << exit(FatalIOError);
+    }
+    bandFractionMin_ =
+        readBounded(dict, "bandFractionMin", 0.6, bounds(0, false, 1, false));
+    liftVelocityMax_ =
+        readBounded(dict, "liftVelocityMax", 0.005, bounds::finiteAbove(0));
+    up_ = upDirection();
 
     wordList own
     ({
         "U", "pTensile", "pCompressive", "FBubbling", "FBubbleless",
         "alphaSpreadMax", "alphaDifferenceMax", "speedMax",
-        "tensileFractionStationary", "RtauCells"
+        "tensileFractionStationary", "RtauCells", "bandWidth",
+        "bandFractionMin", "liftVelocityMax", "upDirection"
     });
     own.append(bedSampler::entries());
     own.append(RtauSource::entries());
@@ -297,6 +381,31 @@ void Foam::functionObjects::fluidizationRegime::sample()
         alphaM2_ += M2b + sqr(delta)*W*Wb/Wnew;
     }
 
+    // The bed volume per eps_s bin (the bins of bedStatistics' alphaCDF)
+    {
+        scalarList binV(alphaHistogram_.size(), Zero);
+        const label last = binV.size() - 1;
+        forAll(alpha, celli)
+        {
+            if (bed[celli] > 0)
+            {
+                const label bin =
+                    min(max(label(alpha[celli]/binWidth), 0), last);
+                binV[bin] += V[celli];
+            }
+        }
+        reduceList(binV);
+        forAll(binV, i)
+        {
+            alphaHistogram_[i] += binV[i];
+        }
+    }
+
+    // The centre of mass's velocity, over every cell
+    const scalarField alphaV(alpha*V);
+    const scalar liftNum = gSum(alphaV*(tU().field() & up_));
+    const scalar liftDen = gSum(alphaV);
+
     nSamples_ += 1;
 
     FBatches_.add(nBelowOne, nSampled);
@@ -304,6 +413,7 @@ void Foam::functionObjects::fluidizationRegime::sample()
     alphaEmulsionBatches_.add(bedSums.emulsionAlphaV, bedSums.emulsionV);
     speedBatches_.add(bedSums.bedAlphaSpeedV, bedSums.bedAlphaV);
     tensileBatches_.add(nTensile, nBed);
+    liftBatches_.add(liftNum, liftDen);
     if (windowStart_ < 0)
     {
         windowStart_ = time().value();
@@ -324,7 +434,9 @@ void Foam::functionObjects::fluidizationRegime::sample()
         << " alphaBed = " << e.alphaBed
         << " alphaEmulsion = " << e.alphaEmulsion
         << " meanSolidsSpeed = " << e.meanSolidsSpeed
-        << " tensileCellFraction = " << e.tensileCellFraction << endl;
+        << " tensileCellFraction = " << e.tensileCellFraction
+        << " bandFraction = " << e.bandFraction
+        << " liftVelocity = " << e.liftVelocity << endl;
 
     if (Pstream::master())
     {
@@ -339,6 +451,8 @@ void Foam::functionObjects::fluidizationRegime::sample()
                 " tensileCellFraction_stdErr nBatches batchSize windowStart"
                 " F_drift alphaBed_drift alphaEmulsion_drift"
                 " meanSolidsSpeed_drift tensileCellFraction_drift"
+                " bandFraction liftVelocity liftVelocity_stdErr"
+                " liftVelocity_drift"
             );
         }
 
@@ -361,7 +475,11 @@ void Foam::functionObjects::fluidizationRegime::sample()
             << ' ' << alphaBedBatches_.drift()
             << ' ' << alphaEmulsionBatches_.drift()
             << ' ' << speedBatches_.drift()
-            << ' ' << tensileBatches_.drift() << endl;
+            << ' ' << tensileBatches_.drift()
+            << ' ' << e.bandFraction
+            << ' ' << e.liftVelocity
+            << ' ' << liftBatches_.standardError()
+            << ' ' << liftBatches_.drift() << endl;
     }
 }
 
@@ -382,6 +500,8 @@ void Foam::functionObjects::fluidizationRegime::writeState()
     );
     setPreciseProperty("speedBatches", speedBatches_.state());
     setPreciseProperty("tensileBatches", tensileBatches_.state());
+    setPreciseProperty("liftBatches", liftBatches_.state());
+    setPreciseProperty("alphaHistogram", alphaHistogram_);
 }
 
 

@@ -16,7 +16,9 @@ Group
 Description
     Classifies the run so far into the fluidization regimes of Askarishahi,
     Salehi & Radl (2022): bubbling, bubblingClustering, bubblelessExpansion
-    or stationary, and writes the evidence at every sample to regime.dat
+    or stationary, or recognises a bed that lifts off as one body
+    (liftedPlug, not a fluidization regime), and writes the evidence at
+    every sample to regime.dat
 
         # time regime F_Rtau_lt_1 alphaSpread alphaBed alphaEmulsion
           meanSolidsSpeed tensileCellFraction
@@ -37,7 +39,11 @@ Description
     (the second half of the window minus the first in standard errors,
     batchMeans::drift; NaN until 8 batches): |drift| > 3 means the state
     still changes over the window and the errors understate the
-    uncertainty.  alphaSpread, a pooled spread, has none.
+    uncertainty.  alphaSpread, a pooled spread, has none.  Then
+
+          bandFraction liftVelocity liftVelocity_stdErr liftVelocity_drift
+
+    (added after the columns above, so that their positions stay).
 
     The statistics are recomputed here (not taken from the other objects,
     which may be absent or configured differently); a few field passes per
@@ -56,18 +62,39 @@ Description
       the emulsion (eps_s >= emulsionAlpha);
     - meanSolidsSpeed: sum(eps_s |u_s| V)/sum(eps_s V) over the bed;
     - tensileCellFraction: fraction of (cell, sample) pairs with
-      pTensile + pCompressive < 0 (0 when those fields do not exist).
+      pTensile + pCompressive < 0 (0 when those fields do not exist);
+    - bandFraction: the largest fraction of the bed's volume, pooled over
+      the samples, whose eps_s lies in one band of width bandWidth (bins of
+      0.01 from 0; the study's bubble-less bed has about 80 % of its cells
+      at eps_s 0.40 to 0.42);
+    - liftVelocity: the upward velocity of the solids' centre of mass,
+      sum(eps_s (u_s . e_up) V)/sum(eps_s V) over every cell (e_up against
+      gravity, or entry upDirection).  Its time average is the rise of the
+      centre of mass over the window divided by its length: about 0 in any
+      bed that stays on the distributor, the plug's speed in a bed that
+      lifts off as one body (a cohesive bed on frictionless walls at
+      u > u_mf, docs/model-identification.md).
 
     Decision rule, applied in this order to the running values:
 
+    0. liftedPlug           if liftVelocity >= liftVelocityMax;
     1. stationary           if tensileCellFraction >= tensileFractionStationary
                             and meanSolidsSpeed <= speedMax;
     2. bubblelessExpansion  if F >= FBubbleless
+                            and bandFraction >= bandFractionMin
                             and alphaSpread <= alphaSpreadMax
                             and |alphaBed - alphaEmulsion| <= alphaDifferenceMax
                             and meanSolidsSpeed <= speedMax;
     3. bubblingClustering   if F >= FBubbling;
     4. bubbling             otherwise (F < FBubbling).
+
+    The thresholds that are the project's, not the study's (issue 13, the
+    runs behind them in docs/model-identification.md): bandFractionMin 0.6
+    in a band of 0.03 (the still expanded (3840, 0.01) bed: 0.83; bubbling
+    beds: 0.17 to 0.21); alphaSpreadMax 1, i.e. off (the pooled spread
+    counts the bed surface: 0.035 in that still bed); liftVelocityMax
+    0.005 m/s (the lifting plug: 0.02 m/s; beds that stay: below 0.002 in
+    magnitude over 2 s).
 
     Every comparison is inclusive: a value exactly at a threshold meets
     the criterion that threshold bounds (F = FBubbling is
@@ -80,10 +107,12 @@ Description
     entry names); docs/reference-case.md gives the study's criteria.
 
     Restart: the running sums, each once, in the function-object state:
-    the five batch-means states (FBatches, alphaBedBatches, ...; their
-    sums are those of the averages), the pooled mean and M2 of eps_s, the
+    the six batch-means states (FBatches, alphaBedBatches, ...,
+    liftBatches; their sums are those of the averages), the pooled mean and
+    M2 of eps_s, the eps_s histogram of the bed volume (alphaHistogram), the
     window start and RtauCells (a restart with another RtauCells is a
-    fatal error).  A state written before the standard errors existed
+    fatal error).  A state without alphaHistogram or liftBatches (written
+    before they existed) restarts them afresh, with a warning.  A state written before the standard errors existed
     (the list sums alone) still restarts: its sums continue the
     averages, the errors start afresh (with a warning).
 
@@ -98,10 +127,14 @@ Usage
         emulsionAlpha               0.3;    // (0, 1]
         FBubbling                   0.8;    // [0, 1]
         FBubbleless                 0.98;   // [FBubbling, 1]
-        alphaSpreadMax              0.03;   // [0, 1]
+        bandWidth                   0.03;   // [0.01, 1], whole 0.01 bins
+        bandFractionMin             0.6;    // [0, 1]
+        alphaSpreadMax              1;      // [0, 1] (1: off)
         alphaDifferenceMax          0.01;   // [0, 1]
         speedMax                    0.01;   // m/s, >= 0
         tensileFractionStationary   0.5;    // [0, 1]
+        liftVelocityMax             0.005;  // m/s, > 0 and finite
+        // upDirection              (0 1 0); // default: -g
         RtauCells                   bed;    // bed or all: the cells F
                                             // samples
         // Rtau, or tauShear + tauYield; U, pTensile, pCompressive
@@ -152,7 +185,8 @@ public:
         bubbling,
         bubblingClustering,
         bubblelessExpansion,
-        stationary
+        stationary,
+        liftedPlug
     };
 
     //- Names of the regimes
@@ -176,7 +210,16 @@ public:
 
         //- Fraction of bed (cell, sample) pairs with p_s < 0
         scalar tensileCellFraction;
+
+        //- Largest fraction of the bed volume in one eps_s band
+        scalar bandFraction;
+
+        //- Upward velocity of the solids' centre of mass [m/s]
+        scalar liftVelocity;
     };
+
+    //- Width of the bins of the eps_s histogram
+    static const scalar binWidth;
 
 
 private:
@@ -204,6 +247,15 @@ private:
         scalar alphaDifferenceMax_;
         scalar speedMax_;
         scalar tensileFractionStationary_;
+        scalar bandWidth_;
+        scalar bandFractionMin_;
+        scalar liftVelocityMax_;
+
+        //- Unit vector against gravity
+        vector up_;
+
+        //- Bed volume per eps_s bin of binWidth, summed over the samples
+        scalarList alphaHistogram_;
 
         //- Pooled volume-weighted mean and M2 of eps_s over the bed (the
         //  weight, the bed volume, is alphaBedBatches_.denSum())
@@ -224,6 +276,9 @@ private:
         batchMeans speedBatches_;
         batchMeans tensileBatches_;
 
+        //- liftVelocity: sum(eps_s (u_s . e_up) V)/sum(eps_s V), all cells
+        batchMeans liftBatches_;
+
         //- Time of the first sample of the window (restart state)
         scalar windowStart_;
 
@@ -235,6 +290,9 @@ private:
 
         //- The evidence of the samples so far
         evidence currentEvidence() const;
+
+        //- The largest fraction of the histogram in bandWidth_
+        scalar bandFraction() const;
 
         //- The regime from the evidence
         regime classify(const evidence& e) const;
