@@ -92,6 +92,30 @@ def stock_fluidised_bed(tmp_path: Path) -> Path:
     )
 
 
+OF12_BUILD_HINT = "run etc/setup --platform openfoam-12"
+
+
+def of12(
+    *args: str, cwd: Path | None = None, timeout: float = 1800
+) -> subprocess.CompletedProcess[str]:
+    """A command in OpenFOAM-12's clean environment (etc/setup --exec)."""
+    return subprocess.run(
+        [str(TOP / "etc/setup"), "--platform", "openfoam-12", "--exec", *args],
+        cwd=cwd,
+        env=os.environ.copy(),
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+    )
+
+
+def of12_has(test: str, what: str) -> None:
+    """Skip, with one line saying how to build it, unless the shell test
+    holds in OpenFOAM-12's environment."""
+    if of12("bash", "-c", test).returncode != 0:
+        pytest.skip(f"OpenFOAM-12 {what}: {OF12_BUILD_HINT}")
+
+
 def pytest_report_header() -> list[str]:
     """Which platforms this run tests (issue 17): v1912 always, OpenFOAM-12
     when etc/setup --platform openfoam-12 has built it."""

@@ -11,14 +11,12 @@ line saying how to get there.
 
 from __future__ import annotations
 
-import os
 import shutil
-import subprocess
 from pathlib import Path
 
 import pytest
 
-from conftest import TOP, Runner
+from conftest import TOP, Runner, of12, of12_has
 
 APP = TOP / "tests/compat/Test-compat"
 GOOD = "a 1.5;\nn 3;\nw hello;\nm exact;\n"
@@ -34,23 +32,6 @@ EXPECTED = [
     "value exact",
     "tmpNew 7.5",
 ]
-BUILD_HINT = "run etc/setup --platform openfoam-12"
-
-
-def of12(*args: str) -> subprocess.CompletedProcess[str]:
-    """A command in OpenFOAM-12's clean environment (etc/setup --exec)."""
-    return subprocess.run(
-        [str(TOP / "etc/setup"), "--platform", "openfoam-12", "--exec", *args],
-        env=os.environ.copy(),
-        capture_output=True,
-        text=True,
-        timeout=1800,
-    )
-
-
-def of12_has(test: str, what: str) -> None:
-    if of12("bash", "-c", test).returncode != 0:
-        pytest.skip(f"OpenFOAM-12 {what}: {BUILD_HINT}")
 
 
 def write(path: Path, text: str) -> Path:

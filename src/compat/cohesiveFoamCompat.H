@@ -21,6 +21,12 @@ Description
         tmpNew<T>(args...)              tmp<T>::New / tmp<T>(new T(args...))
         Enum<E>                         Enum / none (NamedEnum needs the
                                         count and a names[] specialisation)
+        findDict(dict, k)               findDict / subDictPtr
+        flatOutput(words)               flatOutput / none: "N(a b c)"
+        wordRes, regexMatch             wordRes, wordRe::REGEX /
+                                        wordReList, regExp
+        FatalIOErrorInLookupCompat      FatalIOErrorInLookup / none
+        lower(s)                        (the same code on both)
 
     Which API: ESI's wmake rules define OPENFOAM=<version> (1912 here); the
     Foundation defines no version macro, so its absence selects OpenFOAM-12.
@@ -46,14 +52,37 @@ SourceFiles
 
 #include <utility>
 
+#include <cctype>
+#include <string>
+
 #if defined(OPENFOAM)
     #define COHESIVEFOAM_ESI OPENFOAM
     #include "Enum.H"
+    #include "FlatOutput.H"
+    #include "wordRes.H"
 #else
     #define COHESIVEFOAM_FOUNDATION 1
     #include "wordList.H"
+    #include "wordReList.H"
+    #include "wordReListMatcher.H"
     #include <initializer_list>
-    #include <string>
+#endif
+
+
+// * * * * * * * * * * * * * * * * * Macros  * * * * * * * * * * * * * * * * //
+
+//- FatalIOError for the unknown name of a run-time selection: ESI's
+//  FatalIOErrorInLookup, and on OpenFOAM-12 the same words ("Unknown <tag>
+//  type <name>" and the valid types); append << exit(FatalIOError)
+#ifdef COHESIVEFOAM_ESI
+    #define FatalIOErrorInLookupCompat(ios, tag, name, table)                 \
+        FatalIOErrorInLookup(ios, tag, name, table)
+#else
+    #define FatalIOErrorInLookupCompat(ios, tag, name, table)                 \
+        FatalIOErrorInFunction(ios)                                           \
+            << "Unknown " << tag << " type " << name << nl << nl              \
+            << "Valid " << tag << " types :" << nl                            \
+            << ::Foam::compat::flatOutput((table).sortedToc()) << nl
 #endif
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -62,6 +91,106 @@ namespace Foam
 {
 namespace compat
 {
+
+#ifdef COHESIVEFOAM_ESI
+
+using Foam::flatOutput;
+
+//- Word patterns (regular expressions or literal words)
+using wordRes = Foam::wordRes;
+
+//- The wordRe option of a regular expression
+constexpr wordRe::compOption regexMatch = wordRe::REGEX;
+
+#else
+
+//- A list of words written as ESI's flatOutput does, "3(a b c)": one line
+//  whatever the length (OpenFOAM-12 breaks short lists of words)
+class FlatWords
+{
+    const UList<word>& list_;
+
+public:
+
+    explicit FlatWords(const UList<word>& list)
+    :
+        list_(list)
+    {}
+
+    //- The list as one line
+    std::string str() const
+    {
+        std::string line(std::to_string(list_.size()) + '(');
+        forAll(list_, i)
+        {
+            line += (i ? " " : "") + list_[i];
+        }
+        return line + ')';
+    }
+
+    friend Ostream& operator<<(Ostream& os, const FlatWords& words)
+    {
+        return os << words.str().c_str();
+    }
+};
+
+//- The words of list on one line, "3(a b c)" (valid in one statement: it
+//  refers to list)
+inline FlatWords flatOutput(const UList<word>& list)
+{
+    return FlatWords(list);
+}
+
+//- Word patterns (regular expressions or literal words), with the match of
+//  ESI's wordRes
+class wordRes
+:
+    public wordReList
+{
+public:
+
+    wordRes() = default;
+
+    wordRes(std::initializer_list<wordRe> list)
+    :
+        wordReList(list)
+    {}
+
+    //- Does any pattern match name?
+    bool match(const std::string& name) const
+    {
+        return wordReListMatcher(*this).match(name);
+    }
+};
+
+//- The wordRe option of a regular expression
+constexpr wordRe::compOption regexMatch = wordRe::compOption::regExp;
+
+#endif
+
+
+//- Lower-case copy of s (ASCII letters)
+inline std::string lower(const std::string& s)
+{
+    std::string result(s);
+    for (char& c : result)
+    {
+        c = char(std::tolower(static_cast<unsigned char>(c)));
+    }
+    return result;
+}
+
+
+//- The sub-dictionary key of dict, or nullptr
+inline const dictionary* findDict(const dictionary& dict, const word& key)
+{
+    #ifdef COHESIVEFOAM_ESI
+    return dict.findDict(key);
+    #else
+    return dict.subDictPtr(key);
+    #endif
+}
+
 
 //- The entry key of dict as a T, or deflt when there is none
 template<class T>
@@ -187,16 +316,10 @@ class Enum
             return -1;
         }
 
-        //- The names as v1912 writes them, "2(winitzki exact)": one line
-        //  whatever the length (OpenFOAM-12 breaks short lists of words)
+        //- The names as v1912 writes them, "2(winitzki exact)"
         std::string namesLine() const
         {
-            std::string line(std::to_string(names_.size()) + '(');
-            forAll(names_, i)
-            {
-                line += (i ? " " : "") + names_[i];
-            }
-            return line + ')';
+            return FlatWords(names_).str();
         }
 
         //- The value named by the entry key of dict; FatalIOError naming

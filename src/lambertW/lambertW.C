@@ -16,7 +16,8 @@ Provenance
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-const Foam::Enum<Foam::lambertW::method> Foam::lambertW::methodNames
+const Foam::compat::Enum<Foam::lambertW::method>
+Foam::lambertW::methodNames
 ({
     { method::winitzki, "winitzki" },
     { method::exact, "exact" },
@@ -245,7 +246,7 @@ Foam::tmp<Foam::scalarField> Foam::lambertW::WbyX
     const method m
 )
 {
-    auto tresult = tmp<scalarField>::New(x.size());
+    auto tresult = compat::tmpNew<scalarField>(x.size());
     auto& result = tresult.ref();
 
     std::transform
@@ -266,12 +267,12 @@ Foam::tmp<Foam::volScalarField> Foam::lambertW::WbyX
     const method m
 )
 {
-    auto tresult = tmp<volScalarField>::New
+    auto tresult = compat::tmpNew<volScalarField>
     (
         IOobject
         (
             "WbyX(" + x.name() + ')',
-            x.mesh().time().timeName(),
+            compat::timeName(x.mesh().time()),
             x.mesh(),
             IOobject::NO_READ,
             IOobject::NO_WRITE,

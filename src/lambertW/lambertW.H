@@ -63,7 +63,7 @@ SourceFiles
 
 #include "scalarField.H"
 #include "volFieldsFwd.H"
-#include "Enum.H"
+#include "cohesiveFoamCompat.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -80,7 +80,7 @@ enum class method
 };
 
 //- Names of the methods, for dictionary input
-extern const Enum<method> methodNames;
+extern const compat::Enum<method> methodNames;
 
 
 // Scalar functions

@@ -47,12 +47,11 @@ SourceFiles
 #define strictEntries_H
 
 #include "dictionary.H"
-#include "wordRes.H"
 #include "OStringStream.H"
-#include "stringOps.H"
-#include "FlatOutput.H"
 #include "error.H"
+#include "cohesiveFoamCompat.H"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -221,7 +220,7 @@ inline scalar readBounded
     const string& reason = ""
 )
 {
-    const scalar value = dict.get<scalar>(key);
+    const scalar value = compat::get<scalar>(dict, key);
     checkRange(dict, key, value, b, "", "", reason);
     return value;
 }
@@ -289,7 +288,7 @@ inline scalar readBoundedBy
     const string& upperNote = ""
 )
 {
-    const scalar value = dict.getOrDefault<scalar>(key, deflt);
+    const scalar value = compat::getOrDefault<scalar>(dict, key, deflt);
     checkRange(dict, key, value, b, lowerNote, upperNote);
     return value;
 }
@@ -298,8 +297,8 @@ inline scalar readBoundedBy
 //- Edit distance of two keywords, case-insensitive (for "did you mean")
 inline label spellingDistance(const std::string& a, const std::string& b)
 {
-    const std::string x(stringOps::lower(a));
-    const std::string y(stringOps::lower(b));
+    const std::string x(compat::lower(a));
+    const std::string y(compat::lower(b));
 
     // Levenshtein, one row at a time
     labelList row(y.size() + 1);
@@ -334,7 +333,7 @@ inline void checkKnownEntries
     const dictionary& dict,
     const wordList& valid,
     const string& what,
-    const wordRes& patterns = wordRes(),
+    const compat::wordRes& patterns = compat::wordRes(),
     const string& patternsNote = ""
 )
 {
@@ -345,7 +344,7 @@ inline void checkKnownEntries
         if
         (
             key != notesKeyword()
-         && !valid.found(key)
+         && std::find(valid.begin(), valid.end(), key) == valid.end()
          && !(patterns.size() && patterns.match(key))
         )
         {
@@ -383,7 +382,7 @@ inline void checkKnownEntries
     }
     FatalIOError
         << " in " << dict.name() << ", which " << what.c_str()
-        << " reads: valid entries are " << flatOutput(valid);
+        << " reads: valid entries are " << compat::flatOutput(valid);
     if (!patternsNote.empty())
     {
         FatalIOError<< ", " << patternsNote.c_str();

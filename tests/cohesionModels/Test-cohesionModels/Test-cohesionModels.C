@@ -26,9 +26,16 @@ Description
     hand-computed values and the derivative against finite differences.
     A bad model dictionary ends in the model's own FatalIOError.
 
+    The same source builds on OpenFOAM-12 (src/compat; Make/options picks
+    the libraries by WM_PROJECT_VERSION), so that both platforms' closures
+    can be compared row by row (tests/test_openfoam12_port.py).
+
 \*---------------------------------------------------------------------------*/
 
-#include "fvCFD.H"
+#include "argList.H"
+#include "Time.H"
+#include "fvMesh.H"
+#include "volFields.H"
 #include "cohesionModel.H"
 
 #include <iomanip>
@@ -47,7 +54,7 @@ static volScalarField cellField
 {
     volScalarField f
     (
-        IOobject(name, mesh.time().timeName(), mesh),
+        IOobject(name, compat::timeName(mesh.time()), mesh),
         mesh,
         dimensionedScalar(dims, Zero),
         "zeroGradient"
@@ -63,7 +70,18 @@ int main(int argc, char *argv[])
     argList::noParallel();
     #include "setRootCase.H"
     #include "createTime.H"
-    #include "createMesh.H"
+
+    // The mesh of the case (createMesh.H differs between the platforms)
+    fvMesh mesh
+    (
+        IOobject
+        (
+            fvMesh::defaultRegion,
+            compat::timeName(runTime),
+            runTime,
+            IOobject::MUST_READ
+        )
+    );
 
     IOdictionary testDict
     (
@@ -80,7 +98,7 @@ int main(int argc, char *argv[])
     const label n = mesh.nCells();
     auto readCells = [&](const word& key)
     {
-        scalarField values(testDict.get<scalarField>(key));
+        scalarField values(compat::get<scalarField>(testDict, key));
         if (values.size() != n)
         {
             FatalIOErrorInFunction(testDict)
@@ -106,23 +124,29 @@ int main(int argc, char *argv[])
     (
         cellField
         (
-            mesh, "rho", dimDensity, scalarField(n, testDict.get<scalar>("rho"))
+            mesh,
+            "rho",
+            dimDensity,
+            scalarField(n, compat::get<scalar>(testDict, "rho"))
         )
     );
     const volScalarField d
     (
         cellField
         (
-            mesh, "d", dimLength, scalarField(n, testDict.get<scalar>("d"))
+            mesh,
+            "d",
+            dimLength,
+            scalarField(n, compat::get<scalar>(testDict, "d"))
         )
     );
     const dimensionedScalar magG
     (
-        "magG", dimAcceleration, testDict.get<scalar>("g")
+        "magG", dimAcceleration, compat::get<scalar>(testDict, "g")
     );
     const dimensionedScalar alphaMax
     (
-        "alphaMax", dimless, testDict.get<scalar>("alphaMax")
+        "alphaMax", dimless, compat::get<scalar>(testDict, "alphaMax")
     );
 
     autoPtr<kineticTheoryModels::cohesionModel> model

@@ -30,7 +30,7 @@ namespace cohesionModels
 }
 }
 
-const Foam::Enum
+const Foam::compat::Enum
 <
     Foam::kineticTheoryModels::cohesionModels::Gu::jammingLimitType
 >
@@ -51,7 +51,7 @@ const Foam::dictionary&
 Foam::kineticTheoryModels::cohesionModels::Gu::coeffsDict() const
 {
     const word name(typeName + "Coeffs");
-    const dictionary* coeffsPtr = dict_.findDict(name);
+    const dictionary* coeffsPtr = compat::findDict(dict_, name);
 
     if (!coeffsPtr)
     {
@@ -61,7 +61,7 @@ Foam::kineticTheoryModels::cohesionModels::Gu::coeffsDict() const
             << dict_.name() << "; it has no entry " << name;
         for (const entry& e : dict_)
         {
-            if (stringOps::lower(e.keyword()) == stringOps::lower(name))
+            if (compat::lower(e.keyword()) == compat::lower(name))
             {
                 FatalIOError<< " (misspelled as '" << e.keyword() << "'?)";
             }
@@ -153,8 +153,9 @@ void Foam::kineticTheoryModels::cohesionModels::Gu::readCoeffs()
     gammaDotSmall_.value() =
         readBounded(coeffs, "gammaDotSmall", 1e-6, bounds::above(0));
 
-    fPhiCoeffs_ = coeffs.getOrDefault<FixedList<scalar, 4>>
+    fPhiCoeffs_ = compat::getOrDefault<FixedList<scalar, 4>>
     (
+        coeffs,
         "fPhiCoeffs",
         FixedList<scalar, 4>({5e-4, 4.8e-3, -2.15e-2, 2.49e-2})
     );
@@ -171,11 +172,12 @@ void Foam::kineticTheoryModels::cohesionModels::Gu::readCoeffs()
     (
         "shearStress", coeffs, shearStressType::kinetic
     );
-    scaleBulkViscosity_ = coeffs.getOrDefault<bool>
+    scaleBulkViscosity_ = compat::getOrDefault<bool>
     (
-        "scaleBulkViscosity", false
+        coeffs, "scaleBulkViscosity", false
     );
-    cohesiveHeating_ = coeffs.getOrDefault<bool>("cohesiveHeating", false);
+    cohesiveHeating_ =
+        compat::getOrDefault<bool>(coeffs, "cohesiveHeating", false);
     dissipationTerm_ = dissipationTermTypeNames.getOrDefault
     (
         "dissipationTerm", coeffs, dissipationTermType::sink

@@ -150,7 +150,7 @@ public:
         unlimited   //!< formula kept, eps_c - eps_s bounded by delta
     };
 
-    static const Enum<jammingLimitType> jammingLimitTypeNames;
+    static const compat::Enum<jammingLimitType> jammingLimitTypeNames;
 
     //- Upper bound of N_Bo and of Fmax [N] (numerical: sigma_c and the
     //  closures stay finite; no powder comes near it)

@@ -17,7 +17,10 @@ namespace kineticTheoryModels
 }
 }
 
-const Foam::Enum<Foam::kineticTheoryModels::cohesionModel::shearStressType>
+const Foam::compat::Enum
+<
+    Foam::kineticTheoryModels::cohesionModel::shearStressType
+>
 Foam::kineticTheoryModels::cohesionModel::shearStressTypeNames
 ({
     { shearStressType::kinetic, "kinetic" },
@@ -25,7 +28,7 @@ Foam::kineticTheoryModels::cohesionModel::shearStressTypeNames
 });
 
 
-const Foam::Enum
+const Foam::compat::Enum
 <
     Foam::kineticTheoryModels::cohesionModel::dissipationTermType
 >
@@ -66,21 +69,19 @@ Foam::kineticTheoryModels::cohesionModel::New
         FatalIOErrorInFunction(dict)
             << "Entry 'cohesionModel' is missing in " << dict.name()
             << ": the cohesive kinetic theory needs it; valid cohesionModel"
-            << " types are " << flatOutput(dictionaryConstructorTablePtr_
-               ->sortedToc())
+            << " types are "
+            << compat::flatOutput(dictionaryConstructorTablePtr_->sortedToc())
             << " ('none': the stock kinetic theory, nothing added)"
             << exit(FatalIOError);
     }
 
-    const word modelType(dict.get<word>("cohesionModel"));
+    const word modelType(compat::get<word>(dict, "cohesionModel"));
 
     Info<< "Selecting cohesionModel " << modelType << endl;
 
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
-
-    if (!cstrIter.found())
+    if (!dictionaryConstructorTablePtr_->found(modelType))
     {
-        FatalIOErrorInLookup
+        FatalIOErrorInLookupCompat
         (
             dict,
             "cohesionModel",
@@ -89,7 +90,10 @@ Foam::kineticTheoryModels::cohesionModel::New
         ) << exit(FatalIOError);
     }
 
-    return autoPtr<cohesionModel>(cstrIter()(dict, alphaMax));
+    return autoPtr<cohesionModel>
+    (
+        (*dictionaryConstructorTablePtr_)[modelType](dict, alphaMax)
+    );
 }
 
 

@@ -47,7 +47,7 @@ SourceFiles
 #include "volFields.H"
 #include "dimensionedTypes.H"
 #include "runTimeSelectionTables.H"
-#include "Enum.H"
+#include "cohesiveFoamCompat.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -73,7 +73,7 @@ public:
         total       //!< mu_KT + mu_coh
     };
 
-    static const Enum<shearStressType> shearStressTypeNames;
+    static const compat::Enum<shearStressType> shearStressTypeNames;
 
     //- What the alpha_coh,3 term does to the pseudo-thermal energy: a sink
     //  (Gu et al. as restated in docs/model.md, the default), a source (the
@@ -86,7 +86,8 @@ public:
         off
     };
 
-    static const Enum<dissipationTermType> dissipationTermTypeNames;
+    static const compat::Enum<dissipationTermType>
+        dissipationTermTypeNames;
 
 
 protected:

@@ -32,9 +32,9 @@ Foam::kineticTheoryModels::cohesionModels::none::zero
     const dimensionSet& dims
 )
 {
-    return tmp<volScalarField>::New
+    return compat::tmpNew<volScalarField>
     (
-        IOobject(name, f.time().timeName(), f.mesh()),
+        IOobject(name, compat::timeName(f.time()), f.mesh()),
         f.mesh(),
         dimensionedScalar(dims, Zero)
     );

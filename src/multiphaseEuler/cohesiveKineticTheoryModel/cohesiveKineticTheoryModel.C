@@ -1,0 +1,555 @@
+/*---------------------------------------------------------------------------*\
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+  License GPL-3.0-or-later: GNU General Public License v3 or later (COPYING)
+-------------------------------------------------------------------------------
+Provenance
+    The cohesive terms of Gu et al. (2019), J. Fluid Mech. 860, as in
+    src/cohesiveKineticTheoryModels/cohesiveKineticTheoryModel (v1912).
+\*---------------------------------------------------------------------------*/
+
+#include "cohesiveKineticTheoryModel.H"
+#include "phaseSystem.H"
+#include "fvcGrad.H"
+#include "fvmSup.H"
+#include "surfaceInterpolate.H"
+#include "uniformDimensionedFields.H"
+#include "strictEntries.H"
+#include "addToRunTimeSelectionTable.H"
+#include "makePhaseCompressibleMomentumTransportModel.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+makeMomentumTransportModel
+(
+    phaseCompressibleMomentumTransportModel,
+    RAS,
+    cohesiveKineticTheoryModel
+);
+
+const Foam::scalar Foam::RASModels::cohesiveKineticTheoryModel::RtauLarge =
+    1e15;
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::volScalarField
+Foam::RASModels::cohesiveKineticTheoryModel::phaseField
+(
+    const word& name,
+    const dimensionSet& dims,
+    const IOobject::readOption rOpt,
+    const IOobject::writeOption wOpt
+) const
+{
+    IOobject io
+    (
+        IOobject::groupName(name, phase_.name()),
+        compat::timeName(U_.time()),
+        U_.mesh(),
+        rOpt,
+        wOpt
+    );
+
+    if (rOpt == IOobject::READ_IF_PRESENT && io.headerOk())
+    {
+        Info<< "Reading " << io.name() << " for an exact restart" << endl;
+        return volScalarField(io, U_.mesh());
+    }
+
+    io.readOpt() = IOobject::NO_READ;
+    return volScalarField(io, U_.mesh(), dimensionedScalar(dims, 0));
+}
+
+
+const Foam::dictionary&
+Foam::RASModels::cohesiveKineticTheoryModel::userCoeffs() const
+{
+    // The user's dictionary, not coeffDict_: RASModel::read() merges into
+    // coeffDict_ whatever it finds
+    return this->subDict("RAS").subDict(typeName + "Coeffs");
+}
+
+
+void Foam::RASModels::cohesiveKineticTheoryModel::checkCoeffs() const
+{
+    using namespace strictEntries;
+
+    const dictionary& dict = userCoeffs();
+
+    checkKnownEntries
+    (
+        dict,
+        {
+            // OpenFOAM-12's kinetic theory's
+            "equilibrium", "e", "alphaMinFriction", "residualAlpha",
+            "maxNut", "continuousPhase", "granularViscosityModel",
+            "granularConductivityModel", "granularPressureModel",
+            "frictionalStressModel", "radialModel",
+            // the cohesion entries
+            "cohesionModel", "writeDiagnostics"
+        },
+        "RAS model " + typeName,
+        compat::wordRes({wordRe(".*Coeffs", compat::regexMatch)}),
+        "the sub-models' <model>Coeffs sub-dictionaries"
+    );
+
+    // alphaMax is the phase's (phaseProperties) on OpenFOAM-12
+    const scalar alphaMax = phase_.alphaMax();
+    const string maxNote(" (alphaMax of phase " + phase_.name() + ')');
+
+    checkRange
+    (
+        dict, "e", compat::get<scalar>(dict, "e"), bounds(0, false, 1, false)
+    );
+    checkRange
+    (
+        dict, "alphaMinFriction",
+        compat::get<scalar>(dict, "alphaMinFriction"),
+        bounds(0, false, alphaMax, true), "", maxNote
+    );
+    checkRange
+    (
+        dict, "residualAlpha", compat::get<scalar>(dict, "residualAlpha"),
+        bounds(0, true, alphaMax, true), "", maxNote
+    );
+    checkRange(dict, "maxNut", maxNut_.value(), bounds::above(0));
+
+    // The selected frictional model's coefficients that have a physical
+    // range (JohnsonJackson, Schaeffer, JohnsonJacksonSchaeffer)
+    const dictionary* fricPtr = compat::findDict
+    (
+        dict,
+        compat::get<word>(dict, "frictionalStressModel") + "Coeffs"
+    );
+    if (fricPtr)
+    {
+        const dictionary& fric = *fricPtr;
+        scalar value = 0;
+        if (fric.readIfPresent("phi", value))
+        {
+            checkRange
+            (
+                fric, "phi", value, bounds(0, true, 90, true), "", "",
+                "angle of internal friction [degrees]"
+            );
+        }
+        if (fric.readIfPresent("alphaDeltaMin", value))
+        {
+            checkRange(fric, "alphaDeltaMin", value, bounds(0, true, 1, true));
+        }
+        if (fric.readIfPresent("Fr", value))
+        {
+            checkRange(fric, "Fr", value, bounds::atLeast(0));
+        }
+        if (fric.readIfPresent("eta", value))
+        {
+            checkRange(fric, "eta", value, bounds::above(0));
+        }
+        if (fric.readIfPresent("p", value))
+        {
+            checkRange(fric, "p", value, bounds::atLeast(0));
+        }
+    }
+}
+
+
+Foam::dimensionedScalar
+Foam::RASModels::cohesiveKineticTheoryModel::magG() const
+{
+    const auto* gPtr =
+        compat::findObject<uniformDimensionedVectorField>(mesh_, "g");
+    if (!gPtr)
+    {
+        gPtr = compat::findObject<uniformDimensionedVectorField>
+        (
+            mesh_.time(), "g"
+        );
+    }
+    if (!gPtr)
+    {
+        FatalErrorInFunction
+            << "No gravity field 'g' registered: the cohesive stress scale"
+            << " sigma_c = (pi/6) N_Bo rho |g| d needs constant/g"
+            << exit(FatalError);
+    }
+
+    return mag(*gPtr);
+}
+
+
+void Foam::RASModels::cohesiveKineticTheoryModel::updateSigmaC()
+{
+    if (cohesionModel_->active())
+    {
+        sigmaC_ = cohesionModel_->sigmaC(phase_.rho(), phase_.d(), magG());
+    }
+}
+
+
+const Foam::volScalarField&
+Foam::RASModels::cohesiveKineticTheoryModel::stockField
+(
+    const word& name
+) const
+{
+    return mesh_.lookupObject<volScalarField>
+    (
+        IOobject::groupName
+        (
+            Foam::typedName<kineticTheoryModel>(name),
+            phase_.name()
+        )
+    );
+}
+
+
+void Foam::RASModels::cohesiveKineticTheoryModel::updateDiagnostics
+(
+    const volScalarField& alpha,
+    const volScalarField& muKT,
+    const volScalarField& muCoh
+)
+{
+    tauYield_ = cohesionModel_->tauYield(alpha, sigmaC_);
+    pTensile_ = cohesionModel_->pTensile(alpha, sigmaC_);
+
+    if
+    (
+        cohesionModel_->shearStress()
+     == kineticTheoryModels::cohesionModel::shearStressType::total
+    )
+    {
+        tauShear_ = (muKT + muCoh)*gammaDot_;
+    }
+    else
+    {
+        tauShear_ = muKT*gammaDot_;
+    }
+
+    // tau_shear/tau_y, RtauLarge where there is no yield stress
+    const dimensionedScalar tauSmall("tauSmall", dimPressure, vSmall);
+    Rtau_ =
+        pos(tauYield_)*min(tauShear_/max(tauYield_, tauSmall), RtauLarge)
+      + neg0(tauYield_)*RtauLarge;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::RASModels::cohesiveKineticTheoryModel::cohesiveKineticTheoryModel
+(
+    const volScalarField& alpha,
+    const volScalarField& rho,
+    const volVectorField& U,
+    const surfaceScalarField& alphaRhoPhi,
+    const surfaceScalarField& phi,
+    const viscosity& viscosity,
+    const word& type
+)
+:
+    kineticTheoryModel(alpha, rho, U, alphaRhoPhi, phi, viscosity, type),
+
+    phase_(refCast<const phaseModel>(viscosity)),
+
+    equilibrium_(coeffDict_.lookup("equilibrium")),
+    maxNut_
+    (
+        "maxNut",
+        dimArea/dimTime,
+        compat::getOrDefault<scalar>(coeffDict_, "maxNut", 1000)
+    ),
+    writeDiagnostics_
+    (
+        compat::getOrDefault<Switch>(coeffDict_, "writeDiagnostics", false)
+    ),
+
+    // the momentum equations of the first step after a restart need it
+    nuCoh_
+    (
+        phaseField
+        (
+            "nuCoh", dimArea/dimTime, IOobject::READ_IF_PRESENT,
+            IOobject::AUTO_WRITE
+        )
+    ),
+    sigmaC_(phaseField("sigmaC", dimPressure)),
+    thetaSourceApplied_(false),
+
+    tauYield_(phaseField("tauYield", dimPressure)),
+    pTensile_(phaseField("pTensile", dimPressure)),
+    tauShear_(phaseField("tauShear", dimPressure)),
+    Rtau_(phaseField("Rtau", dimless)),
+    gammaDot_(phaseField("gammaDot", inv(dimTime)))
+{
+    // Unknown entries (typos) first, then the ranges: a misspelled
+    // 'cohesionModel' is reported as such, not as a missing entry
+    checkCoeffs();
+
+    cohesionModel_ = kineticTheoryModels::cohesionModel::New
+    (
+        coeffDict_,
+        dimensionedScalar("alphaMax", dimless, phase_.alphaMax())
+    );
+
+    if (!cohesionModel_->active())
+    {
+        // Nothing to restart from: write nothing the stock model does not
+        nuCoh_.writeOpt() = IOobject::NO_WRITE;
+    }
+    else
+    {
+        const scalar dMin = min(phase_.d()()).value();
+        if (dMin <= 0)
+        {
+            FatalErrorInFunction
+                << "Particle diameter of phase " << phase_.name()
+                << " must be > 0 (d_p > 0); minimum is " << dMin
+                << exit(FatalError);
+        }
+    }
+
+    read();
+    updateSigmaC();
+
+    if (type == typeName)
+    {
+        printCoeffs(type);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+const Foam::volScalarField&
+Foam::RASModels::cohesiveKineticTheoryModel::Theta() const
+{
+    return mesh_.lookupObject<volScalarField>
+    (
+        IOobject::groupName("Theta", phase_.name())
+    );
+}
+
+
+void Foam::RASModels::cohesiveKineticTheoryModel::addThetaSource
+(
+    const volScalarField& alpha,
+    const volScalarField& rho,
+    const volScalarField& Theta,
+    fvMatrix<scalar>& eqn
+) const
+{
+    thetaSourceApplied_ = true;
+
+    if (!cohesionModel_->active())
+    {
+        return;
+    }
+
+    const dimensionedScalar ThetaSmall("ThetaSmall", Theta.dimensions(), 1e-6);
+    const dimensionedScalar ThetaSmallSqrt(sqrt(ThetaSmall));
+    const volScalarField ThetaSqrt("sqrtTheta", sqrt(Theta));
+
+    const volScalarField tauY(cohesionModel_->tauYield(alpha, sigmaC_));
+    const volScalarField WbyX(cohesionModel_->WbyX(Theta, rho, tauY));
+    const volScalarField K
+    (
+        cohesionModel_->dissipationCoeff(tauY, WbyX, phase_.d())
+    );
+
+    // eqn is a source of the right-hand side (fvModels): v1912's
+    // "ThetaEqn -= S" is "eqn += S" here
+    using dissipationTermType =
+        kineticTheoryModels::cohesionModel::dissipationTermType;
+    switch (cohesionModel_->dissipationTerm())
+    {
+        case dissipationTermType::sink:
+        {
+            // Implicit, regularised like the stock model's J2 term
+            eqn += fvm::Sp(-K/(ThetaSqrt + ThetaSmallSqrt), Theta);
+            break;
+        }
+        case dissipationTermType::source:
+        {
+            // Explicit: a positive source needs no linearisation
+            eqn += (K*ThetaSqrt)();
+            break;
+        }
+        case dissipationTermType::off:
+        {
+            break;
+        }
+    }
+
+    const volSymmTensorField D(symm(fvc::grad(U_)));
+
+    // The work of the cohesive pressure, -p_coh tr(D)
+    eqn -= (cohesionModel_->pressure(alpha, sigmaC_)*tr(D))();
+
+    if (cohesionModel_->cohesiveHeating())
+    {
+        // The work of the cohesive shear stress, rho nu_coh 2 dev(D):D
+        // (>= 0), with the cohesive viscosity of the momentum equations of
+        // this step (the previous correct(), after the maxNut limit)
+        eqn += ((2.0*rho*nuCoh_)*(dev(D) && D))();
+    }
+}
+
+
+bool Foam::RASModels::cohesiveKineticTheoryModel::read()
+{
+    if (!kineticTheoryModel::read())
+    {
+        return false;
+    }
+
+    coeffDict().lookup("equilibrium") >> equilibrium_;
+    maxNut_.value() =
+        compat::getOrDefault<scalar>(coeffDict(), "maxNut", 1000);
+    writeDiagnostics_ =
+        compat::getOrDefault<Switch>(coeffDict(), "writeDiagnostics", false);
+    checkCoeffs();
+
+    if (cohesionModel_.valid())
+    {
+        cohesionModel_->read();
+
+        if (cohesionModel_->scaleBulkViscosity())
+        {
+            FatalIOErrorInFunction(userCoeffs())
+                << "scaleBulkViscosity on is not available on OpenFOAM-12:"
+                << " the bulk viscosity lambda is private to its"
+                << " kineticTheoryModel; set scaleBulkViscosity off in "
+                << userCoeffs().name() << '/'
+                << cohesionModel_->type() << "Coeffs" << exit(FatalIOError);
+        }
+    }
+
+    const IOobject::writeOption wOpt =
+        writeDiagnostics_ ? IOobject::AUTO_WRITE : IOobject::NO_WRITE;
+    for
+    (
+        volScalarField* f
+      : {&tauYield_, &pTensile_, &tauShear_, &Rtau_, &gammaDot_}
+    )
+    {
+        f->writeOpt() = wOpt;
+    }
+
+    return true;
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::RASModels::cohesiveKineticTheoryModel::nut() const
+{
+    if (!cohesionModel_->active())
+    {
+        return nut_;
+    }
+    return volScalarField::New(nut_.name(), nut_ - nuCoh_);
+}
+
+
+Foam::tmp<Foam::scalarField>
+Foam::RASModels::cohesiveKineticTheoryModel::nut(const label patchi) const
+{
+    if (!cohesionModel_->active())
+    {
+        return nut_.boundaryField()[patchi];
+    }
+    return nut_.boundaryField()[patchi] - nuCoh_.boundaryField()[patchi];
+}
+
+
+Foam::tmp<Foam::surfaceScalarField>
+Foam::RASModels::cohesiveKineticTheoryModel::pPrimef() const
+{
+    tmp<surfaceScalarField> tpPrimef(kineticTheoryModel::pPrimef());
+
+    if (!cohesionModel_->active())
+    {
+        return tpPrimef;
+    }
+
+    // Named as the stock pPrime so that the same interpolation scheme
+    // applies; no particle-pressure flux through non-coupled boundaries
+    volScalarField pPrimeCoh
+    (
+        IOobject::groupName("pPrime", U_.group()),
+        cohesionModel_->pressurePrime(max(alpha_, scalar(0)), sigmaC_)
+    );
+    volScalarField::Boundary& bpPrime = pPrimeCoh.boundaryFieldRef();
+    forAll(bpPrime, patchi)
+    {
+        if (!bpPrime[patchi].coupled())
+        {
+            bpPrime[patchi] == 0;
+        }
+    }
+
+    tpPrimef.ref() += fvc::interpolate(pPrimeCoh);
+    return tpPrimef;
+}
+
+
+void Foam::RASModels::cohesiveKineticTheoryModel::correct()
+{
+    updateSigmaC();
+
+    thetaSourceApplied_ = false;
+    kineticTheoryModel::correct();
+
+    const bool active = cohesionModel_->active();
+
+    if (active && !equilibrium_ && !thetaSourceApplied_)
+    {
+        FatalErrorInFunction
+            << "The granular-temperature equation of phase " << phase_.name()
+            << " was solved without its cohesive terms: cohesionModel "
+            << cohesionModel_->type() << " with equilibrium off needs, in "
+            << "constant/fvModels," << nl
+            << "    cohesiveTheta" << nl << "    {" << nl
+            << "        type    cohesiveKineticTheorySource;" << nl
+            << "        libs    (\"libcohesiveKineticTheoryModels.so\");"
+            << nl << "        phase   " << phase_.name() << ';' << nl
+            << "    }" << exit(FatalError);
+    }
+
+    const volScalarField alpha(max(alpha_, scalar(0)));
+    const volScalarField& rho = phase_.rho();
+
+    // The stock kinetic-collisional viscosity, after its maxNut limit
+    const volScalarField muKT("muKT", rho*nut_);
+
+    gammaDot_ = sqrt(2.0*magSqr(dev(symm(fvc::grad(U_)))));
+
+    volScalarField muCoh("muCoh", 0*muKT);
+    if (active)
+    {
+        const volScalarField tauY(cohesionModel_->tauYield(alpha, sigmaC_));
+        const volScalarField WbyX(cohesionModel_->WbyX(Theta(), rho, tauY));
+        muCoh = cohesionModel_->viscosity(tauY, WbyX, gammaDot_);
+
+        // What maxNut leaves after the stock nu_KT and nu_fric: the total
+        // is min(nu_KT + nu_fric + nu_coh, maxNut), as in v1912
+        nuCoh_ = max
+        (
+            min(muCoh/rho, maxNut_ - nut_ - stockField("nuFric")),
+            dimensionedScalar(dimArea/dimTime, 0)
+        );
+        nut_ += nuCoh_;
+    }
+
+    updateDiagnostics(alpha, muKT, muCoh);
+
+    if (debug)
+    {
+        Info<< typeName << ':' << nl
+            << "    max(nuCoh) = " << max(nuCoh_).value() << nl
+            << "    min(pTensile) = " << min(pTensile_).value() << endl;
+    }
+}
+
+
+// ************************************************************************* //

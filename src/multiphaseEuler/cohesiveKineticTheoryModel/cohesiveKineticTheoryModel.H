@@ -1,0 +1,265 @@
+/*---------------------------------------------------------------------------*\
+  cohesiveFoam: cohesive powder fluidization with the two-fluid model
+  Copyright (C) 2026 cohesiveFoam contributors
+  License GPL-3.0-or-later: GNU General Public License v3 or later (COPYING)
+-------------------------------------------------------------------------------
+Provenance
+    The cohesive terms of Gu et al. (2019), J. Fluid Mech. 860, added to
+    OpenFOAM-12's kinetic theory (applications/modules/multiphaseEuler/
+    momentumTransportModels/kineticTheoryModels), which is used unchanged
+    (derived from, its header included at build time).
+-------------------------------------------------------------------------------
+Class
+    Foam::RASModels::cohesiveKineticTheoryModel (OpenFOAM-12)
+
+Description
+    The cohesive kinetic theory of src/cohesiveKineticTheoryModels (v1912)
+    for OpenFOAM-12's multiphaseEuler: OpenFOAM-12's kineticTheoryModel
+    with the run-time selectable cohesion models (none, Gu) of the v1912
+    library, compiled from the same sources (src/compat).
+
+    What the cohesion adds, as in v1912 (docs/model.md):
+    - the cohesive viscosity mu_coh to the shear viscosity of the momentum
+      equation, limited with the frictional one by maxNut;
+    - d p_coh/d eps_s (negative in tension) to pPrimef(), the only use of
+      the particle pressure by multiphaseEuler (phase-pressure flux and
+      the implicit phase-pressure diffusion of the phase-fraction equation);
+    - in the granular-temperature equation (equilibrium off): the sink
+      Gamma_coh = K sqrt(Theta), implicit as K Theta/(sqrt(Theta) +
+      sqrt(ThetaSmall)), or the explicit source / nothing (dissipationTerm),
+      the pressure work -p_coh tr(D), and with cohesiveHeating the work of
+      the cohesive shear stress.
+
+    How, since OpenFOAM-12's kineticTheoryModel keeps its data (Theta,
+    lambda, gs0, nuFric, the sub-models, e, maxNut) private and builds and
+    solves the Theta equation inside its one correct():
+    - the viscosity: after the stock correct(), nu_coh is added to nut_
+      (protected in eddyViscosity), which the stock divDevTau(), devTau()
+      and sigma() use.  The stock correct() has already limited nu_KT and
+      nu_fric by maxNut, so nu_coh is limited to what is left: the total
+      min(nu_KT + nu_fric + nu_coh, maxNut) is v1912's, only where the limit
+      acts does friction come before cohesion (v1912: the reverse).
+    - pPrimef(): the stock value plus the interpolate of the cohesive part
+      (same scheme name, zero on non-coupled patches); round-off from
+      interpolating the sum.
+    - the Theta terms: the stock equation calls fvModels.source(alpha, rho,
+      Theta) before it is relaxed and solved, so they are added by the
+      fvModel cohesiveKineticTheorySource (constant/fvModels), which asks
+      this model for them.  Without it a cohesive non-equilibrium run is a
+      fatal error at the first correct(), not a silently different model.
+    - nut() (heat transport, nuEff) returns nut_ without nu_coh, as v1912's
+      mut() (project choice, see the v1912 class).
+
+    With cohesionModel none nothing is added: every field is the stock
+    kinetic theory's bit for bit.
+
+    Not available on OpenFOAM-12 (fatal when switched on): the Gu switch
+    scaleBulkViscosity (lambda is private to kineticTheoryModel and not
+    written), and the diagnostics ps and pCompressive (they need the
+    private granular pressure and frictional sub-models).  The diagnostics
+    tauYield, pTensile, tauShear, Rtau and gammaDot (<field>.<phase>) are.
+
+Usage
+    constant/momentumTransport.particles:
+    \verbatim
+        simulationType RAS;
+        RAS
+        {
+            model           cohesiveKineticTheory;
+            turbulence      on;
+            printCoeffs     on;
+            cohesiveKineticTheoryCoeffs
+            {
+                ... the stock kineticTheoryCoeffs entries ...
+                cohesionModel    Gu;
+                writeDiagnostics on;
+                GuCoeffs { N_Bo 960; alphaCoh1 5e-2; }
+            }
+        }
+    \endverbatim
+    constant/fvModels:
+    \verbatim
+        cohesiveTheta
+        {
+            type    cohesiveKineticTheorySource;
+            libs    ("libcohesiveKineticTheoryModels.so");
+            phase   particles;
+        }
+    \endverbatim
+
+SourceFiles
+    cohesiveKineticTheoryModel.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef cohesiveKineticTheoryModelOF12_H
+#define cohesiveKineticTheoryModelOF12_H
+
+#include "kineticTheoryModel.H"
+#include "cohesionModel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace RASModels
+{
+
+/*---------------------------------------------------------------------------*\
+                 Class cohesiveKineticTheoryModel Declaration
+\*---------------------------------------------------------------------------*/
+
+class cohesiveKineticTheoryModel
+:
+    public kineticTheoryModel
+{
+    // Private Data
+
+        //- The particle phase (kineticTheoryModel's reference is private)
+        const phaseModel& phase_;
+
+        //- Cohesive closures
+        autoPtr<kineticTheoryModels::cohesionModel> cohesionModel_;
+
+        // Stock coefficients this class needs too (private in the base),
+        // read from the same dictionary
+
+            Switch equilibrium_;
+            dimensionedScalar maxNut_;
+
+        Switch writeDiagnostics_;
+
+        //- The part of nut_ that is the cohesive viscosity (after maxNut)
+        volScalarField nuCoh_;
+
+        //- Cohesive stress scale sigma_c [Pa]
+        volScalarField sigmaC_;
+
+        //- Was the Theta source applied in this correct()?
+        mutable bool thetaSourceApplied_;
+
+        // Diagnostics
+
+            volScalarField tauYield_;
+            volScalarField pTensile_;
+            volScalarField tauShear_;
+            volScalarField Rtau_;
+            volScalarField gammaDot_;
+
+
+    // Private Member Functions
+
+        //- A zero field of this phase named <name>.<phase>
+        volScalarField phaseField
+        (
+            const word& name,
+            const dimensionSet& dims,
+            const IOobject::readOption rOpt = IOobject::NO_READ,
+            const IOobject::writeOption wOpt = IOobject::NO_WRITE
+        ) const;
+
+        //- The user's coefficient dictionary
+        const dictionary& userCoeffs() const;
+
+        //- Fatal for unknown entries, coefficients out of range and the
+        //  switches OpenFOAM-12 does not allow
+        void checkCoeffs() const;
+
+        //- |g| from the registry
+        dimensionedScalar magG() const;
+
+        //- Recompute sigma_c from the phase's density and diameter
+        void updateSigmaC();
+
+        //- A field the stock model registers, kineticTheory:<name>.<phase>
+        const volScalarField& stockField(const word& name) const;
+
+        //- The diagnostic fields from the current state
+        void updateDiagnostics
+        (
+            const volScalarField& alpha,
+            const volScalarField& muKT,
+            const volScalarField& muCoh
+        );
+
+
+public:
+
+    //- Runtime type information
+    TypeName("cohesiveKineticTheory");
+
+    //- R_tau where there is no yield stress
+    static const scalar RtauLarge;
+
+
+    // Constructors
+
+        cohesiveKineticTheoryModel
+        (
+            const volScalarField& alpha,
+            const volScalarField& rho,
+            const volVectorField& U,
+            const surfaceScalarField& alphaRhoPhi,
+            const surfaceScalarField& phi,
+            const viscosity& viscosity,
+            const word& type = typeName
+        );
+
+        //- No copy construct
+        cohesiveKineticTheoryModel(const cohesiveKineticTheoryModel&) = delete;
+
+
+    //- Destructor
+    virtual ~cohesiveKineticTheoryModel() = default;
+
+
+    // Member Functions
+
+        //- The cohesion model
+        const kineticTheoryModels::cohesionModel& cohesion() const
+        {
+            return *cohesionModel_;
+        }
+
+        //- Granular temperature (the stock model's field)
+        const volScalarField& Theta() const;
+
+        //- Add the cohesive terms of the granular-temperature equation to
+        //  eqn, a source on its right-hand side (cohesiveKineticTheorySource)
+        void addThetaSource
+        (
+            const volScalarField& alpha,
+            const volScalarField& rho,
+            const volScalarField& Theta,
+            fvMatrix<scalar>& eqn
+        ) const;
+
+        //- Re-read the coefficients
+        virtual bool read();
+
+        //- Eddy viscosity without the cohesive part (heat transport)
+        virtual tmp<volScalarField> nut() const;
+
+        //- nut() on a patch
+        virtual tmp<scalarField> nut(const label patchi) const;
+
+        //- Face d p_s/d eps_s including the cohesive part
+        virtual tmp<surfaceScalarField> pPrimef() const;
+
+        //- The stock correct(), then the cohesive viscosity and diagnostics
+        virtual void correct();
+
+
+    // Member Operators
+
+        //- No copy assignment
+        void operator=(const cohesiveKineticTheoryModel&) = delete;
+};
+
+
+} // End namespace RASModels
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
