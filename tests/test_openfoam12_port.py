@@ -33,6 +33,9 @@ STEPS = 10  # time steps of the fluidisedBed runs
 # The states of tests/test_cohesionModels.py plus both sides of eps_c
 STATES = [*tcm.STATES, (0.6, 1e-3, 1.0), (0.61, 1e-3, 1.0)]
 SWITCHES = {
+    # tau_y = 0: x = a_w rho Theta/tau_small must stay finite on both
+    # platforms (OpenFOAM-12's VSMALL is DBL_MIN, v1912's 1e-300)
+    "no-cohesion": "N_Bo 0;",
     "winitzki": "N_Bo 960; alphaCoh1 5e-2;",
     "exact-unlimited": "N_Bo 960; alphaCoh1 5e-2; lambertW exact;"
     " jammingLimit unlimited;",
@@ -135,7 +138,8 @@ def test_closures_equal_v1912(
     for column in tcm.COLUMNS:
         # the same source and compiler: the same doubles
         assert list(rows["openfoam-12"][column]) == list(rows["v1912"][column]), column
-    assert rows["v1912"]["muCoh"].max() > 0  # the comparison compares something
+    if switches != "no-cohesion":  # the comparison compares something
+        assert rows["v1912"]["muCoh"].max() > 0
 
 
 def test_openfoam12_unknown_cohesion_model(of12_foam: Runner, tmp_path: Path) -> None:
@@ -272,3 +276,36 @@ def test_gu_without_the_theta_source_is_fatal(of12_lib: Path, tmp_path: Path) ->
     assert "was solved without its cohesive terms" in out
     assert "type    cohesiveKineticTheorySource;" in out
     assert "constant/fvModels" in out
+
+
+# -- the tutorial ------------------------------------------------------------
+
+
+def test_tutorial_runs_a_few_steps(of12_lib: Path, tmp_path: Path) -> None:
+    """liBed2D-openfoam-12 with Gu (N_Bo 960), serially, 0.5 ms: the end
+    time is written and the diagnostics show tension.  The copy keeps the
+    checkout's layout (the Allrun finds the library in ../../../platforms)."""
+    top = tmp_path / "checkout"
+    shutil.copytree(
+        TOP / "tutorials/cohesiveFluidisedBed",
+        top / "tutorials/cohesiveFluidisedBed",
+        ignore=lambda _, names: [
+            n for n in names if re.fullmatch(r"processor\d+|log\..*|[\d.e+-]+", n)
+        ],
+    )
+    (top / "platforms").symlink_to(TOP / "platforms")
+    case = top / "tutorials/cohesiveFluidisedBed/liBed2D-openfoam-12"
+    proc = of12("./Allrun", "-endTime", "0.0005", cwd=case, timeout=3600)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    log = (case / "log.foamRun").read_text()
+    assert "Selecting cohesionModel Gu" in log and log.rstrip().endswith("End")
+    p_tensile = internal_values(case / "0.0005/pTensile.particles")
+    assert min(p_tensile) < 0
+
+
+def test_tutorial_refuses_the_v1912_environment(foam: Runner) -> None:
+    case = TOP / "tutorials/cohesiveFluidisedBed/liBed2D-openfoam-12"
+    proc = foam(["./Allrun"], cwd=case, check=False)
+    assert proc.returncode != 0
+    assert "needs OpenFOAM-12's environment" in proc.stderr
+    assert not (case / "0").exists()

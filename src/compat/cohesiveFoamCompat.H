@@ -27,6 +27,8 @@ Description
                                         wordReList, regExp
         FatalIOErrorInLookupCompat      FatalIOErrorInLookup / none
         lower(s)                        (the same code on both)
+        vSmall                          VSMALL = 1e-300 / VSMALL = DBL_MIN
+                                        (2.2e-308): v1912's value on both
 
     Which API: ESI's wmake rules define OPENFOAM=<version> (1912 here); the
     Foundation defines no version macro, so its absence selects OpenFOAM-12.
@@ -167,6 +169,12 @@ public:
 constexpr wordRe::compOption regexMatch = wordRe::compOption::regExp;
 
 #endif
+
+
+//- v1912's VSMALL, 1e-300, on both platforms: OpenFOAM-12's VSMALL is
+//  DBL_MIN (2.2e-308), with which a guard like rho Theta/max(tau_y, VSMALL)
+//  overflows (a floating-point exception) where tau_y = 0
+constexpr scalar vSmall = 1e-300;
 
 
 //- Lower-case copy of s (ASCII letters)

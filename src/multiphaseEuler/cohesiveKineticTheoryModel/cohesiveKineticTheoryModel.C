@@ -228,7 +228,7 @@ void Foam::RASModels::cohesiveKineticTheoryModel::updateDiagnostics
     }
 
     // tau_shear/tau_y, RtauLarge where there is no yield stress
-    const dimensionedScalar tauSmall("tauSmall", dimPressure, vSmall);
+    const dimensionedScalar tauSmall("tauSmall", dimPressure, compat::vSmall);
     Rtau_ =
         pos(tauYield_)*min(tauShear_/max(tauYield_, tauSmall), RtauLarge)
       + neg0(tauYield_)*RtauLarge;

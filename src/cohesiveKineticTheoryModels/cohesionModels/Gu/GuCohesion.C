@@ -301,7 +301,7 @@ Foam::kineticTheoryModels::cohesionModels::Gu::WbyX
 {
     // Where tau_y = 0 (no cohesion) x is huge and W(x)/x -> 0; the product
     // tau_y W(x)/x is then exactly 0.
-    const dimensionedScalar tauSmall("tauSmall", dimPressure, VSMALL);
+    const dimensionedScalar tauSmall("tauSmall", dimPressure, compat::vSmall);
     const volScalarField x("x", aW_*rho*Theta/max(tauY, tauSmall));
 
     return lambertW::WbyX(x, lambertW_);
