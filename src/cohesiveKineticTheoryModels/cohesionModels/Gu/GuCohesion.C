@@ -30,7 +30,7 @@ namespace cohesionModels
 }
 }
 
-const Foam::Enum
+const Foam::compat::Enum
 <
     Foam::kineticTheoryModels::cohesionModels::Gu::jammingLimitType
 >
@@ -62,7 +62,7 @@ const Foam::dictionary&
 Foam::kineticTheoryModels::cohesionModels::Gu::coeffsDict() const
 {
     const word name(typeName + "Coeffs");
-    const dictionary* coeffsPtr = dict_.findDict(name);
+    const dictionary* coeffsPtr = compat::findDict(dict_, name);
 
     if (!coeffsPtr)
     {
@@ -72,7 +72,7 @@ Foam::kineticTheoryModels::cohesionModels::Gu::coeffsDict() const
             << dict_.name() << "; it has no entry " << name;
         for (const entry& e : dict_)
         {
-            if (stringOps::lower(e.keyword()) == stringOps::lower(name))
+            if (compat::lower(e.keyword()) == compat::lower(name))
             {
                 FatalIOError<< " (misspelled as '" << e.keyword() << "'?)";
             }
@@ -164,8 +164,9 @@ void Foam::kineticTheoryModels::cohesionModels::Gu::readCoeffs()
     gammaDotSmall_.value() =
         readBounded(coeffs, "gammaDotSmall", 1e-6, bounds::above(0));
 
-    fPhiCoeffs_ = coeffs.getOrDefault<FixedList<scalar, 4>>
+    fPhiCoeffs_ = compat::getOrDefault<FixedList<scalar, 4>>
     (
+        coeffs,
         "fPhiCoeffs",
         FixedList<scalar, 4>({5e-4, 4.8e-3, -2.15e-2, 2.49e-2})
     );
@@ -186,11 +187,12 @@ void Foam::kineticTheoryModels::cohesionModels::Gu::readCoeffs()
     (
         "shearStress", coeffs, shearStressType::kinetic
     );
-    scaleBulkViscosity_ = coeffs.getOrDefault<bool>
+    scaleBulkViscosity_ = compat::getOrDefault<bool>
     (
-        "scaleBulkViscosity", false
+        coeffs, "scaleBulkViscosity", false
     );
-    cohesiveHeating_ = coeffs.getOrDefault<bool>("cohesiveHeating", false);
+    cohesiveHeating_ =
+        compat::getOrDefault<bool>(coeffs, "cohesiveHeating", false);
     dissipationTerm_ = dissipationTermTypeNames.getOrDefault
     (
         "dissipationTerm", coeffs, dissipationTermType::sink
@@ -327,7 +329,7 @@ Foam::kineticTheoryModels::cohesionModels::Gu::WbyX
 {
     // Where tau_y = 0 (no cohesion) x is huge and W(x)/x -> 0; the product
     // tau_y W(x)/x is then exactly 0.
-    const dimensionedScalar tauSmall("tauSmall", dimPressure, VSMALL);
+    const dimensionedScalar tauSmall("tauSmall", dimPressure, compat::vSmall);
     const volScalarField x("x", aW_*rho*Theta/max(tauY, tauSmall));
 
     return lambertW::WbyX(x, lambertW_);

@@ -155,7 +155,7 @@ public:
         unlimited   //!< formula kept, eps_c - eps_s bounded by delta
     };
 
-    static const Enum<jammingLimitType> jammingLimitTypeNames;
+    static const compat::Enum<jammingLimitType> jammingLimitTypeNames;
 
     //- Treatment of the yield stress at and above eps_c (unsettled: the
     //  study states the cap for the pressure only, issue 13)
