@@ -901,6 +901,25 @@ def write_reports(
     write_text_atomic(study_dir / "regime-map.csv", out.getvalue())
 
 
+def read_report(study_dir: Path) -> list[dict[str, Any]]:
+    """The point records of ``STUDYDIR/regime-map.json`` (write_reports);
+    StudyError naming the file when it is missing or not a report."""
+    path = study_dir / "regime-map.json"
+    if not path.is_file():
+        raise StudyError(
+            f"{path} does not exist: run "
+            f"'cohesivefoam regime-map --study-dir {study_dir}' first"
+        )
+    try:
+        data = json.loads(path.read_text())
+    except (json.JSONDecodeError, UnicodeDecodeError) as err:
+        raise StudyError(f"{path} is not valid JSON: {err}") from None
+    points = data.get("points") if isinstance(data, dict) else None
+    if not isinstance(points, list):
+        raise StudyError(f"{path} has no list of points")
+    return [p for p in points if isinstance(p, dict)]
+
+
 def iter_point_dirs(study_dir: Path) -> Iterator[Path]:
     data = load_manifest(study_dir)
     for name in data.get("points", {}):

@@ -9,7 +9,6 @@ at a tick labelled "0", separated from the rest by an axis break (``//``).
 
 from __future__ import annotations
 
-import json
 import math
 from collections.abc import Sequence
 from pathlib import Path
@@ -26,7 +25,7 @@ from matplotlib.ticker import FixedLocator, FuncFormatter, NullLocator  # noqa: 
 
 from cohesivefoam import outputs  # noqa: E402
 from cohesivefoam.regimes import REGIMES, UNKNOWN  # noqa: E402
-from cohesivefoam.study import StudyError  # noqa: E402
+from cohesivefoam.study import read_report  # noqa: E402
 
 LABEL_NBO = r"Bond number $N_\mathrm{Bo}$"
 LABEL_ALPHA = r"tensile prefactor $\alpha_\mathrm{coh,1}$"
@@ -50,17 +49,6 @@ FORMATS = ("png", "svg")
 def format_value(x: float) -> str:
     """A value on a tick or in a title: 6 digits (the point names have 12)."""
     return f"{x:g}"
-
-
-def load_records(study_dir: Path) -> list[dict[str, Any]]:
-    path = study_dir / "regime-map.json"
-    if not path.is_file():
-        raise StudyError(
-            f"{path} does not exist: run "
-            f"'cohesivefoam regime-map --study-dir {study_dir}' first"
-        )
-    records: list[dict[str, Any]] = json.loads(path.read_text())["points"]
-    return records
 
 
 def marker_key(record: dict[str, Any]) -> str:
@@ -328,7 +316,7 @@ def variance_figure(records: list[dict[str, Any]]) -> Figure:
 
 def make_plots(study_dir: Path) -> dict[str, Figure]:
     """Draw every figure and save it as PNG and SVG under STUDYDIR/plots/."""
-    records = load_records(study_dir)
+    records = read_report(study_dir)
     figures = {
         "regime-map": regime_map_figure(records),
         "cdfs": cdf_figure(records),

@@ -14,14 +14,13 @@ from __future__ import annotations
 
 import csv
 import io
-import json
 import math
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
 from cohesivefoam.analysis import DRIFT_LIMIT
-from cohesivefoam.study import StudyError, format_value
+from cohesivefoam.study import format_value, read_report
 
 #: (heading, record key, standard-error key or None)
 COLUMNS: tuple[tuple[str, str, str | None], ...] = (
@@ -58,23 +57,6 @@ def with_error(value: Any, error: Any = None) -> str:
     if abs(v) >= 1e-3 or v == 0:
         return f"{v:.{digits}f} ± {e:.2g}"
     return f"{v:.3e} ± {e:.2g}"
-
-
-def load_points(study_dir: Path) -> list[dict[str, Any]]:
-    path = study_dir / "regime-map.json"
-    if not path.is_file():
-        raise StudyError(
-            f"{path} does not exist: run cohesivefoam regime-map --study-dir "
-            f"{study_dir} first"
-        )
-    try:
-        data = json.loads(path.read_text())
-    except (json.JSONDecodeError, UnicodeDecodeError) as err:
-        raise StudyError(f"{path} is not valid JSON: {err}") from None
-    points = data.get("points") if isinstance(data, dict) else None
-    if not isinstance(points, list):
-        raise StudyError(f"{path} has no list of points")
-    return [p for p in points if isinstance(p, dict)]
 
 
 def _key(point: dict[str, Any]) -> tuple[str, float, float, float]:
@@ -130,5 +112,5 @@ def as_csv(heading: list[str], body: list[list[str]]) -> str:
 
 
 def table(study_dir: Path, fmt: str = "markdown") -> str:
-    heading, body = rows(load_points(study_dir))
+    heading, body = rows(read_report(study_dir))
     return markdown(heading, body) if fmt == "markdown" else as_csv(heading, body)
