@@ -112,9 +112,10 @@ Description
     M2 of eps_s, the eps_s histogram of the bed volume (alphaHistogram), the
     window start and RtauCells (a restart with another RtauCells is a
     fatal error).  A state without alphaHistogram or liftBatches (written
-    before they existed) restarts them afresh, with a warning.  A state written before the standard errors existed
-    (the list sums alone) still restarts: its sums continue the
-    averages, the errors start afresh (with a warning).
+    before they existed) restarts them afresh, with a warning.  A state
+    written before the standard errors existed (the list sums alone) still
+    restarts: its sums continue the averages, the errors start afresh
+    (with a warning).
 
 Usage
     \verbatim

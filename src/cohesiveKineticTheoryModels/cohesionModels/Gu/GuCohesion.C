@@ -41,7 +41,7 @@ Foam::kineticTheoryModels::cohesionModels::Gu::jammingLimitTypeNames
 });
 
 
-const Foam::Enum
+const Foam::compat::Enum
 <
     Foam::kineticTheoryModels::cohesionModels::Gu::yieldStressLimitType
 >
@@ -315,7 +315,7 @@ Foam::kineticTheoryModels::cohesionModels::Gu::tauYield
         return tauY*jamFactor(alpha, true);
     }
 
-    return tmp<volScalarField>::New(tauY);
+    return compat::tmpNew<volScalarField>(tauY);
 }
 
 

@@ -167,7 +167,7 @@ public:
                     //   pressure (friction alone carries the jammed bed)
     };
 
-    static const Enum<yieldStressLimitType> yieldStressLimitTypeNames;
+    static const compat::Enum<yieldStressLimitType> yieldStressLimitTypeNames;
 
     //- Upper bound of N_Bo and of Fmax [N] (numerical: sigma_c and the
     //  closures stay finite; no powder comes near it)
