@@ -26,6 +26,7 @@ Provenance
 #include "fvOptions.H"
 #include "uniformDimensionedFields.H"
 #include "strictEntries.H"
+#include "frictionalCoeffsChecks.H"
 #include "restartState.H"
 #include "RtauLarge.H"
 
@@ -148,39 +149,7 @@ void Foam::RASModels::cohesiveKineticTheoryModel::checkCoeffs() const
 
     // The selected frictional model's coefficients that have a physical
     // range (JohnsonJackson, Schaeffer, JohnsonJacksonSchaeffer)
-    const dictionary* fricPtr = dict.findDict
-    (
-        dict.get<word>("frictionalStressModel") + "Coeffs"
-    );
-    if (fricPtr)
-    {
-        const dictionary& fric = *fricPtr;
-        scalar value = 0;
-        if (fric.readIfPresent("phi", value))
-        {
-            checkRange
-            (
-                fric, "phi", value, bounds(0, true, 90, true), "", "",
-                "angle of internal friction [degrees]"
-            );
-        }
-        if (fric.readIfPresent("alphaDeltaMin", value))
-        {
-            checkRange(fric, "alphaDeltaMin", value, bounds(0, true, 1, true));
-        }
-        if (fric.readIfPresent("Fr", value))
-        {
-            checkRange(fric, "Fr", value, bounds::atLeast(0));
-        }
-        if (fric.readIfPresent("eta", value))
-        {
-            checkRange(fric, "eta", value, bounds::above(0));
-        }
-        if (fric.readIfPresent("p", value))
-        {
-            checkRange(fric, "p", value, bounds::atLeast(0));
-        }
-    }
+    checkFrictionalCoeffs(dict);
 }
 
 
