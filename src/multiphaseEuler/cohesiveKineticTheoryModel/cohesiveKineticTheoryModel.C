@@ -16,6 +16,7 @@ Provenance
 #include "uniformDimensionedFields.H"
 #include "strictEntries.H"
 #include "frictionalCoeffsChecks.H"
+#include "RtauLarge.H"
 #include "addToRunTimeSelectionTable.H"
 #include "makePhaseCompressibleMomentumTransportModel.H"
 
@@ -27,9 +28,6 @@ makeMomentumTransportModel
     RAS,
     cohesiveKineticTheoryModel
 );
-
-const Foam::scalar Foam::RASModels::cohesiveKineticTheoryModel::RtauLarge =
-    1e15;
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //

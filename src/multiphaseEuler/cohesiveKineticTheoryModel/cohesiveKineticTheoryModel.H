@@ -188,9 +188,6 @@ public:
     //- Runtime type information
     TypeName("cohesiveKineticTheory");
 
-    //- R_tau where there is no yield stress
-    static const scalar RtauLarge;
-
 
     // Constructors
 
