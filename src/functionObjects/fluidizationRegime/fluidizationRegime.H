@@ -91,10 +91,11 @@ Description
     The thresholds that are the project's, not the study's (issue 13, the
     runs behind them in docs/model-identification.md): bandFractionMin 0.6
     in a band of 0.03 (the still expanded (3840, 0.01) bed: 0.83; bubbling
-    beds: 0.17 to 0.21); alphaSpreadMax 1, i.e. off (the pooled spread
-    counts the bed surface: 0.035 in that still bed); liftVelocityMax
-    0.005 m/s (the lifting plug: 0.02 m/s; beds that stay: below 0.002 in
-    magnitude over 2 s).
+    beds of the 8 d_p screening: 0.12 to 0.30); alphaSpreadMax 1, i.e. off
+    (the pooled spread counts the bed surface: 0.034 in that still bed);
+    liftVelocityMax 0.005 m/s (the lifting plugs: 0.020 to 0.029 m/s over
+    1 to 3 s; the beds that stayed: -0.007 to +0.005 m/s, the upper end a
+    partly lifted (960, 0.05) bed, just under the threshold).
 
     Every comparison is inclusive: a value exactly at a threshold meets
     the criterion that threshold bounds (F = FBubbling is
