@@ -322,19 +322,24 @@ def test_bed_statistics_and_regime(site_foam: Runner, synthetic: Path) -> None:
 
 
 @pytest.mark.parametrize(
-    ("rtau", "u", "ptensile", "expected"),
+    ("rtau", "u", "ptensile", "alpha", "expected"),
     [
-        (0.5, [0, 0, 0], -1.0, "bubblelessExpansion"),
-        (0.5, [0, 0, 0], -5.0, "stationary"),
+        (0.5, [0, 0, 0], -1.0, 0.41, "bubblelessExpansion"),
+        # tensile and still: expanded and without a channel, bubble-less;
+        # not expanded (eps_s >= alphaFixedBed 0.5), a fixed bed: stationary
+        (0.5, [0, 0, 0], -5.0, 0.41, "bubblelessExpansion"),
+        (0.5, [0, 0, 0], -5.0, 0.55, "stationary"),
+        # still and not expanded, but not tensile: not bubble-less either
+        (0.5, [0, 0, 0], -1.0, 0.55, "bubblingClustering"),
         # moving sideways: the bed stays, it is not at rest
-        (0.5, [0.5, 0, 0], -1.0, "bubblingClustering"),
-        (3.0, [0.5, 0, 0], -1.0, "bubbling"),
+        (0.5, [0.5, 0, 0], -1.0, 0.41, "bubblingClustering"),
+        (3.0, [0.5, 0, 0], -1.0, 0.41, "bubbling"),
         # rising as one body (against g = (0 -9.81 0)), slowly or fast,
         # tensile or not: a lifted plug
-        (0.5, [0, 0.006, 0], -1.0, "liftedPlug"),
-        (0.5, [0, 0.5, 0], -5.0, "liftedPlug"),
+        (0.5, [0, 0.006, 0], -1.0, 0.41, "liftedPlug"),
+        (0.5, [0, 0.5, 0], -5.0, 0.41, "liftedPlug"),
         # falling: no plug lifting off
-        (3.0, [0, -0.5, 0], -1.0, "bubbling"),
+        (3.0, [0, -0.5, 0], -1.0, 0.41, "bubbling"),
     ],
 )
 def test_regime_classes(
@@ -344,11 +349,12 @@ def test_regime_classes(
     rtau: float,
     u: list[float],
     ptensile: float,
+    alpha: float,
     expected: str,
 ) -> None:
     case = clone(meshed_bed, tmp_path / "regime")
     for t in ["1", "2"]:
-        write_field(case, t, "alpha.particles", 0.41)
+        write_field(case, t, "alpha.particles", alpha)
         write_field(case, t, "U.particles", u, "[0 1 -1 0 0 0 0]")
         write_field(case, t, "Rtau.particles", rtau)
         write_field(case, t, "pTensile.particles", ptensile, "[1 -1 -2 0 0 0 0]")
@@ -362,6 +368,7 @@ def test_regime_classes(
     lift = float(rows[-1][header.index("liftVelocity")])
     assert lift == pytest.approx(u[1], rel=1e-10, abs=1e-15)
     assert float(rows[-1][header.index("bandFraction")]) == 1.0
+    assert float(rows[-1][header.index("channelFraction")]) == 0.0
 
 
 @pytest.mark.parametrize(
@@ -415,17 +422,20 @@ def test_band_fraction_decides_uniformity(
 
 
 @pytest.mark.parametrize(
-    ("below", "tensile", "expected"),
+    ("below", "tensile", "alpha", "expected"),
     [
         # F = below/NCELLS exactly at FBubbling = 0.8, and one cell under
-        (4800, 0, "bubblingClustering"),
-        (4799, 0, "bubbling"),
+        (4800, 0, 0.41, "bubblingClustering"),
+        (4799, 0, 0.41, "bubbling"),
         # F at FBubbleless = 0.98 in a uniform bed at rest, and one cell under
-        (5880, 0, "bubblelessExpansion"),
-        (5879, 0, "bubblingClustering"),
-        # tensileCellFraction at tensileFractionStationary = 0.5, and under
-        (4800, 3000, "stationary"),
-        (4800, 2999, "bubblingClustering"),
+        (5880, 0, 0.41, "bubblelessExpansion"),
+        (5879, 0, 0.41, "bubblingClustering"),
+        # tensileCellFraction at tensileFractionStationary = 0.5, and under,
+        # in a bed exactly at alphaFixedBed = 0.5 (not expanded)
+        (4800, 3000, 0.5, "stationary"),
+        (4800, 2999, 0.5, "bubblingClustering"),
+        # the same tensile bed just under alphaFixedBed: expanded, no channel
+        (4800, 3000, 0.49, "bubblingClustering"),
     ],
 )
 def test_regime_thresholds_are_inclusive(
@@ -434,6 +444,7 @@ def test_regime_thresholds_are_inclusive(
     tmp_path: Path,
     below: int,
     tensile: int,
+    alpha: float,
     expected: str,
 ) -> None:
     """A value exactly at a threshold meets it, here and in the Python rule
@@ -442,7 +453,7 @@ def test_regime_thresholds_are_inclusive(
 
     case = clone(meshed_bed, tmp_path / "regime")
     cells = np.arange(NCELLS)
-    write_field(case, "1", "alpha.particles", 0.41)
+    write_field(case, "1", "alpha.particles", alpha)
     write_field(case, "1", "U.particles", [0, 0, 0], "[0 1 -1 0 0 0 0]")
     write_field(case, "1", "Rtau.particles", np.where(cells < below, 0.5, 2.0))
     write_field(
@@ -470,6 +481,7 @@ def test_regime_thresholds_are_inclusive(
         "meanSolidsSpeed",
         "bandFraction",
         "liftVelocity",
+        "channelFraction",
     )
     evidence = Evidence(
         F_Rtau_lt_1=below / NCELLS,
@@ -477,6 +489,152 @@ def test_regime_thresholds_are_inclusive(
         **{n: float(row[n]) for n in names},
     )
     assert classify(evidence).regime == expected
+
+
+NX_BED = 30  # the stock fluidisedBed: 30 x 200 cells, inlet below, outlet above
+
+#: lean paths (cells (i, j), i across, j up) through a bed at eps_s 0.41
+CHANNEL_FRAMES: dict[str, list[tuple[int, int]]] = {
+    # a straight channel from the inlet row to the outlet row
+    "1": [(15, j) for j in range(200)],
+    # from the inlet, stopping 10 rows short of the outlet: no channel
+    "2": [(15, j) for j in range(190)],
+    # from the outlet down, 10 rows short of the inlet: no channel
+    "3": [(15, j) for j in range(10, 200)],
+    # up, across and up again: a channel that turns
+    "4": [(15, j) for j in range(100)]
+    + [(i, 99) for i in range(15, 21)]
+    + [(20, j) for j in range(99, 200)],
+}
+
+
+@pytest.fixture()
+def channelled_bed(meshed_bed: Path, tmp_path: Path) -> Path:
+    """Saved times 1..4: a still tensile bed at eps_s 0.41 with R_tau 0.5,
+    crossed by the lean (eps_s 0.01) paths of CHANNEL_FRAMES."""
+    case = clone(meshed_bed, tmp_path / "channel")
+    for t, path in CHANNEL_FRAMES.items():
+        alpha = np.full(NCELLS, 0.41)
+        alpha[[j * NX_BED + i for i, j in path]] = 0.01
+        write_field(case, t, "alpha.particles", alpha)
+        write_field(case, t, "U.particles", [0, 0, 0], "[0 1 -1 0 0 0 0]")
+        write_field(case, t, "Rtau.particles", 0.5)
+        write_field(case, t, "pTensile.particles", -5.0, "[1 -1 -2 0 0 0 0]")
+        write_field(case, t, "pCompressive.particles", 4.0, "[1 -1 -2 0 0 0 0]")
+    return case
+
+
+@pytest.mark.parametrize(
+    ("entries", "fractions", "regimes"),
+    [
+        # channels at samples 1 and 4: 1, 1/2, 1/3, 1/2; all >= 0.25
+        ("", [1, 0.5, 1 / 3, 0.5], ["stationary"] * 4),
+        # channelFractionMin exactly at the last fraction, and just above
+        (
+            "channelFractionMin=0.5",
+            [1, 0.5, 1 / 3, 0.5],
+            ["stationary", "stationary", "bubblelessExpansion", "stationary"],
+        ),
+        (
+            "channelFractionMin=0.51",
+            [1, 0.5, 1 / 3, 0.5],
+            [
+                "stationary",
+                "bubblelessExpansion",
+                "bubblelessExpansion",
+                "bubblelessExpansion",
+            ],
+        ),
+        # the paths (eps_s 0.01) are not lean below channelAlpha 0.005
+        ("channelAlpha=0.005", [0, 0, 0, 0], ["bubblelessExpansion"] * 4),
+    ],
+)
+def test_gas_channel(
+    site_foam: Runner,
+    channelled_bed: Path,
+    entries: str,
+    fractions: list[float],
+    regimes: list[str],
+) -> None:
+    """channelFraction: the share of the samples with a lean path from a
+    cell on the inlet to a cell on the outlet; a still tensile bed that is
+    channelled often enough is stationary, else (expanded, uniform) it is
+    bubble-less; the Python rule agrees on the same evidence."""
+    from cohesivefoam.regimes import Evidence, Thresholds, classify
+
+    func = f"fluidizationRegime({entries})" if entries else "fluidizationRegime"
+    post(site_foam, channelled_bed, func)
+    header, rows = read_dat(out(channelled_bed, func, "regime.dat"))
+    got = [float(r[header.index("channelFraction")]) for r in rows]
+    assert got == pytest.approx(fractions, rel=1e-12, abs=0)
+    assert [r[1] for r in rows] == regimes
+    row = dict(zip(header, rows[-1], strict=True))
+    names = (
+        "alphaBed",
+        "alphaEmulsion",
+        "alphaSpread",
+        "meanSolidsSpeed",
+        "tensileCellFraction",
+        "bandFraction",
+        "liftVelocity",
+        "channelFraction",
+    )
+    thresholds = Thresholds(
+        **{
+            k: float(v)
+            for k, v in (e.split("=") for e in entries.split(",") if e)
+            if k != "channelAlpha"
+        }
+    )
+    evidence = Evidence(
+        F_Rtau_lt_1=float(row["F_Rtau_lt_1"]), **{n: float(row[n]) for n in names}
+    )
+    assert classify(evidence, thresholds).regime == regimes[-1]
+
+
+def test_gas_channel_serial_equals_parallel(
+    site_foam: Runner, channelled_bed: Path, tmp_path: Path
+) -> None:
+    """The channels cross the boundary of two ranks (split in height): each
+    is found as on one rank, the straight one and the one that turns."""
+    par = clone(channelled_bed, tmp_path / "channel-parallel")
+    (par / "system/decomposeParDict").write_text(
+        "FoamFile { version 2.0; format ascii; class dictionary;"
+        " object decomposeParDict; }\n"
+        "numberOfSubdomains 2;\nmethod simple;\n"
+        "coeffs { n (1 2 1); }\nsimpleCoeffs { n (1 2 1); delta 0.001; }\n"
+    )
+    site_foam(["decomposePar", "-time", "1:4"], cwd=par, log="log.decomposePar")
+    post(site_foam, channelled_bed, "fluidizationRegime")
+    site_foam(
+        [
+            "mpirun",
+            "--allow-run-as-root",
+            "--oversubscribe",
+            "-np",
+            "2",
+            "postProcess",
+            "-func",
+            "fluidizationRegime",
+            "-noZero",
+            "-parallel",
+        ],
+        cwd=par,
+        log="log.post",
+    )
+    a = read_dat(out(channelled_bed, "fluidizationRegime", "regime.dat"))
+    b = read_dat(out(par, "fluidizationRegime", "regime.dat"))
+    header, rows = b
+    assert a[0] == header
+    c = header.index("channelFraction")
+    for ra, rb in zip(a[1], rows, strict=True):
+        assert rb[1] == ra[1]  # the regime
+        assert rb[c] == ra[c]  # the channel fraction, to the digit
+        # the rest to round-off (the spread of a uniform bed is ~3e-14)
+        assert [float(v) for v in rb[2:]] == pytest.approx(
+            [float(v) for v in ra[2:]], rel=1e-11, abs=1e-12, nan_ok=True
+        )
+    assert [float(r[c]) for r in rows] == pytest.approx([1, 0.5, 1 / 3, 0.5], rel=1e-12)
 
 
 @pytest.fixture()
@@ -788,8 +946,9 @@ def test_restart_continuity(
 
     # Up to T/2 both runs are the same computation: identical state
     a, b = state_numbers(full, "0.005"), state_numbers(halves, "0.005")
-    # 12 entries of the objects, 9 of each of the 6 batch-means states
-    assert set(a) == set(b) and len(a) == 75, sorted(a)
+    # 12 entries of the objects, 9 of each of the 8 batch-means states (7
+    # of fluidizationRegime, 1 of granularTemperatureAverage)
+    assert set(a) == set(b) and len(a) == 84, sorted(a)
     for key in a:
         np.testing.assert_array_equal(b[key], a[key], err_msg=key)
 
@@ -1142,6 +1301,7 @@ def fatal_configuration(
         ),
         ("granularTemperatureAverage", "Theta missingTheta;", "Theta"),
         ("fluidizationRegime", "FBubbling 1.5;", "FBubbling"),
+        ("fluidizationRegime", "distributorPatches (bottom);", "distributorPatches"),
         ("fluidizationRegime", "FBubbleless 0.5;", "FBubbleless"),
         ("bedStatistics", "timeStart 1; timeEnd 0.5;", "timeStart"),
         ("bedStatistics", "nHeightBins 0;", "nHeightBins"),
@@ -1179,6 +1339,16 @@ def test_configuration_errors(
             "fluidizationRegime",
             "FBubbleless 0.5;",
             "valid is FBubbleless >= 0.8 (FBubbling) and FBubbleless <= 1",
+        ),
+        (
+            "fluidizationRegime",
+            "channelAlpha 0.5;",
+            "valid is channelAlpha > 0 and channelAlpha <= 0.3 (emulsionAlpha)",
+        ),
+        (
+            "fluidizationRegime",
+            "alphaFixedBed 0;",
+            "valid is alphaFixedBed > 0 and alphaFixedBed <= 1",
         ),
         (
             "bedStatistics",

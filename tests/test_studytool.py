@@ -120,7 +120,8 @@ def test_classifier_thresholds_are_the_function_object_entries() -> None:
 
 
 def test_classifier_tensile_fraction_threshold() -> None:
-    base = {"F_Rtau_lt_1": 1.0, **UNIFORM}
+    # a still bed channelled in exactly channelFractionMin of the samples
+    base = {"F_Rtau_lt_1": 1.0, "channelFraction": T.channelFractionMin, **UNIFORM}
     tf = T.tensileFractionStationary
     at = classify(Evidence(tensileCellFraction=tf, **base))
     below = classify(Evidence(tensileCellFraction=down(tf), **base))
@@ -142,6 +143,32 @@ def test_classifier_tensile_fraction_threshold() -> None:
     assert any("tensileCellFraction not measured" in r for r in unknown.reasons)
 
 
+def test_classifier_stationary_needs_a_channel_or_a_fixed_bed() -> None:
+    """A still tensile bed is stationary when it is channelled in at least
+    channelFractionMin of the samples or has not expanded (alphaBed >=
+    alphaFixedBed), both inclusive; else, expanded and uniform, it is
+    bubble-less (which a bed at alphaFixedBed never is)."""
+    still = {"F_Rtau_lt_1": 1.0, "tensileCellFraction": 1.0, **UNIFORM}
+    cmin, fixed = T.channelFractionMin, T.alphaFixedBed
+
+    def regime(**change: float) -> str:
+        return classify(Evidence(**{**still, **change})).regime
+
+    assert regime(channelFraction=cmin) == "stationary"
+    assert regime(channelFraction=down(cmin)) == "bubblelessExpansion"
+    assert regime(channelFraction=0.0) == "bubblelessExpansion"
+    uniform_at = {"alphaBed": fixed, "alphaEmulsion": fixed}
+    assert regime(channelFraction=0.0, **uniform_at) == "stationary"
+    below = {"alphaBed": down(fixed), "alphaEmulsion": down(fixed)}
+    assert regime(channelFraction=0.0, **below) == "bubblelessExpansion"
+    # not tensile: a still bed at alphaFixedBed is not bubble-less either
+    assert regime(tensileCellFraction=0.0, **uniform_at) == "bubblingClustering"
+    # the channel not measured (no regime.dat): only a fixed bed decides
+    unknown = classify(Evidence(**still))
+    assert unknown.regime == "bubblelessExpansion"
+    assert "channelFraction not measured" in unknown.reasons
+
+
 def test_classifier_bubbleless_bed_is_at_rest() -> None:
     at = dict(UNIFORM, meanSolidsSpeed=T.speedMax)
     above = dict(UNIFORM, meanSolidsSpeed=up(T.speedMax))
@@ -154,8 +181,8 @@ def test_classifier_uniformity_thresholds() -> None:
     th = Thresholds(alphaDifferenceMax=tol)
     e = {
         "F_Rtau_lt_1": 1.0,
-        "alphaBed": 0.5,
-        "alphaEmulsion": 0.5 + tol,
+        "alphaBed": 0.375,
+        "alphaEmulsion": 0.375 + tol,
         "alphaSpread": 0.01,
         "bandFraction": 0.9,
     }

@@ -47,6 +47,8 @@ class CaseResult:
     bandFraction: float | None = None
     #: upward velocity of the solids' centre of mass [m/s] (regime.dat)
     liftVelocity: float | None = None
+    #: share of the samples with a gas channel through the bed (regime.dat)
+    channelFraction: float | None = None
     Theta_mean: float | None = None
     variance_axial: float | None = None
     variance_lateral: float | None = None
@@ -295,10 +297,11 @@ def analyse_case(
             "tensileCellFraction",
             "bandFraction",
             "liftVelocity",
+            "channelFraction",
         ):
             if name in last:
                 setattr(r, name, _finite(float(last[name])))
-        for name in ("liftVelocity",):
+        for name in ("liftVelocity", "channelFraction"):
             se = _finite(float(last.get(f"{name}_stdErr", "nan")))
             if se is not None:
                 r.standard_errors[name] = se
@@ -345,6 +348,7 @@ def analyse_case(
             tensileCellFraction=r.tensileCellFraction,
             bandFraction=r.bandFraction,
             liftVelocity=r.liftVelocity,
+            channelFraction=r.channelFraction,
         ),
         t,
     )

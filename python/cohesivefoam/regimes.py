@@ -12,12 +12,14 @@ this order:
 
 0. liftedPlug: ``liftVelocity >= liftVelocityMax`` (the bed rises out of
    the domain as one body: no fluidization regime);
-1. stationary: ``tensileCellFraction >= tensileFractionStationary`` and
-   ``meanSolidsSpeed <= speedMax``;
+1. stationary: ``tensileCellFraction >= tensileFractionStationary``,
+   ``meanSolidsSpeed <= speedMax`` and either ``channelFraction >=
+   channelFractionMin`` (a gas channel from the distributor to the
+   freeboard) or ``alphaBed >= alphaFixedBed`` (the bed has not expanded);
 2. bubblelessExpansion: ``F >= FBubbleless``, ``bandFraction >=
    bandFractionMin``, ``alphaSpread <= alphaSpreadMax``, ``|alphaBed -
-   alphaEmulsion| <= alphaDifferenceMax`` and ``meanSolidsSpeed <=
-   speedMax``;
+   alphaEmulsion| <= alphaDifferenceMax``, ``meanSolidsSpeed <=
+   speedMax`` and ``alphaBed < alphaFixedBed``;
 3. bubblingClustering: ``F >= FBubbling``;
 4. bubbling otherwise.
 
@@ -26,10 +28,10 @@ criterion it bounds (F = FBubbling is bubblingClustering).  A criterion
 whose evidence was not measured is not met, as in the function object,
 which counts no tensile cells when the pressure fields are absent; the
 reasons name what was missing.  bedStatistics.dat has no tensile-cell
-fraction and no lift velocity, so without regime.dat "stationary" and
-"liftedPlug" cannot be decided (the reasons say so); the band fraction is
-then taken from bedStatistics' alphaCDF (cell counts, not volumes:
-:func:`band_fraction`).  The study's criteria: docs/reference-case.md.
+fraction, no channel fraction and no lift velocity, so without regime.dat
+"stationary" and "liftedPlug" cannot be decided (the reasons say so); the
+band fraction is then taken from bedStatistics' alphaCDF (cell counts, not
+volumes: :func:`band_fraction`).  The study's criteria: docs/reference-case.md.
 """
 
 from __future__ import annotations
@@ -70,6 +72,8 @@ class Thresholds:
     speedMax: float = 0.01
     tensileFractionStationary: float = 0.5
     liftVelocityMax: float = 0.005
+    channelFractionMin: float = 0.25
+    alphaFixedBed: float = 0.5
     alphaMin: float = 0.05
 
     #: valid range of each threshold, inclusive, as the function object
@@ -84,6 +88,8 @@ class Thresholds:
         "speedMax": (0.0, math.inf),
         "tensileFractionStationary": (0.0, 1.0),
         "liftVelocityMax": (0.0, math.inf),
+        "channelFractionMin": (0.0, 1.0),
+        "alphaFixedBed": (0.0, 1.0),
         "alphaMin": (0.0, 1.0),
     }
 
@@ -108,6 +114,12 @@ class Thresholds:
                 "liftVelocityMax",
                 f"liftVelocityMax = {self.liftVelocityMax:g} is out of range: "
                 "valid is liftVelocityMax > 0 and finite",
+            )
+        if self.alphaFixedBed <= 0.0:
+            raise ThresholdError(
+                "alphaFixedBed",
+                f"alphaFixedBed = {self.alphaFixedBed:g} is out of range: "
+                "valid is alphaFixedBed > 0 and alphaFixedBed <= 1",
             )
         if self.alphaMin >= 1.0:
             raise ThresholdError(
@@ -144,6 +156,7 @@ class Evidence:
     tensileCellFraction: float | None = None
     bandFraction: float | None = None
     liftVelocity: float | None = None
+    channelFraction: float | None = None
 
 
 @dataclass
@@ -191,10 +204,31 @@ def classify(
             f"tensileCellFraction = {tcf:.4g} "
             f"{'>=' if tension else '<'} {t.tensileFractionStationary:g}"
         )
-    if tension and at_rest:
-        return Classification("stationary", [why_lift, why_tension, why_rest])
+    channel = e.channelFraction
+    if channel is None or not math.isfinite(channel):
+        channelled, why_channel = False, "channelFraction not measured"
+    else:
+        channelled = channel >= t.channelFractionMin
+        why_channel = (
+            f"channelFraction = {channel:.4g} "
+            f"{'>=' if channelled else '<'} {t.channelFractionMin:g}"
+        )
+    bed = e.alphaBed
+    if bed is None or not math.isfinite(bed):
+        fixed, why_fixed = False, "alphaBed not measured"
+    else:
+        fixed = bed >= t.alphaFixedBed
+        why_fixed = f"alphaBed = {bed:.4g} {'>=' if fixed else '<'} {t.alphaFixedBed:g}"
+    if tension and at_rest and (channelled or fixed):
+        return Classification(
+            "stationary",
+            [why_lift, why_tension, why_rest, why_channel if channelled else why_fixed],
+        )
 
     reasons = [why_lift, why_tension]
+    if tension and at_rest:
+        # still and tensile, but neither channelled nor a fixed bed
+        reasons.append(why_channel)
     if F >= t.FBubbleless:
         diff = (
             None
@@ -216,6 +250,7 @@ def classify(
             _at_most("alphaSpread", e.alphaSpread, t.alphaSpreadMax),
             _at_most("|alphaBed - alphaEmulsion|", diff, t.alphaDifferenceMax),
             (at_rest, why_rest),
+            (bed is not None and math.isfinite(bed) and not fixed, why_fixed),
         ]
         reasons.append(f"F = {F:.4g} >= {t.FBubbleless:g}")
         reasons += [why for _, why in checks]

@@ -847,6 +847,12 @@ CSV_COLUMNS = (
     "latest_time",
     "message",
     "warnings",
+    # added later (after the columns above, so that their positions stay):
+    # the rest of the deciding evidence of regime.dat
+    "tensileCellFraction",
+    "bandFraction",
+    "liftVelocity",
+    "channelFraction",
 )
 
 

@@ -32,6 +32,9 @@ COLUMNS: tuple[tuple[str, str, str | None], ...] = (
     ("solids speed [m/s]", "meanSolidsSpeed", "meanSolidsSpeed_stdErr"),
     ("Theta [m2/s2]", "Theta_mean", "Theta_mean_stdErr"),
     ("tensile cells", "tensileCellFraction", None),
+    ("band fraction", "bandFraction", None),
+    ("lift [m/s]", "liftVelocity", "liftVelocity_stdErr"),
+    ("channelled", "channelFraction", "channelFraction_stdErr"),
 )
 
 

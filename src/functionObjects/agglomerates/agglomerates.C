@@ -7,7 +7,7 @@
 #include "agglomerates.H"
 #include "strictEntries.H"
 #include "addToRunTimeSelectionTable.H"
-#include "globalIndex.H"
+#include "connectedCells.H"
 #include "syncTools.H"
 #include "wallPolyPatch.H"
 #include "IOdictionary.H"
@@ -258,105 +258,6 @@ Foam::boolList Foam::functionObjects::agglomerates::candidates
         mask[celli] = alpha[celli] >= alphaMin_ && crit[celli] < 0;
     }
     return mask;
-}
-
-
-Foam::labelList Foam::functionObjects::agglomerates::regionLabels
-(
-    const boolList& mask
-) const
-{
-    const label nCells = mesh_.nCells();
-    const labelUList& own = mesh_.owner();
-    const labelUList& nei = mesh_.neighbour();
-
-    // Union-find over the internal faces, the root the smallest cell
-    labelList parent(identity(nCells));
-    const auto find = [&parent](label c)
-    {
-        while (parent[c] != c)
-        {
-            parent[c] = parent[parent[c]];
-            c = parent[c];
-        }
-        return c;
-    };
-
-    forAll(nei, facei)
-    {
-        if (mask[own[facei]] && mask[nei[facei]])
-        {
-            const label a = find(own[facei]);
-            const label b = find(nei[facei]);
-            if (a != b)
-            {
-                parent[max(a, b)] = min(a, b);
-            }
-        }
-    }
-
-    // The smallest global cell number of each local piece, at its root
-    const globalIndex cellNumbers(nCells);
-    labelList rootLabel(nCells, labelMax);
-    forAll(mask, celli)
-    {
-        if (mask[celli])
-        {
-            const label r = find(celli);
-            rootLabel[r] = min(rootLabel[r], cellNumbers.toGlobal(celli));
-        }
-    }
-
-    labelList cellLabel(nCells, -1);
-    const auto update = [&]()
-    {
-        forAll(mask, celli)
-        {
-            if (mask[celli])
-            {
-                cellLabel[celli] = rootLabel[find(celli)];
-            }
-        }
-    };
-    update();
-
-    // Min-label propagation over the coupled faces until nothing changes:
-    // each pass carries the labels one processor further
-    const polyBoundaryMesh& patches = mesh_.boundaryMesh();
-    bool changed = true;
-    while (changed)
-    {
-        labelList nbrLabel;
-        syncTools::swapBoundaryCellList(mesh_, cellLabel, nbrLabel);
-
-        changed = false;
-        for (const polyPatch& pp : patches)
-        {
-            if (!pp.coupled())
-            {
-                continue;
-            }
-            const labelUList& faceCells = pp.faceCells();
-            forAll(faceCells, i)
-            {
-                const label celli = faceCells[i];
-                const label nbr = nbrLabel[pp.start() - nei.size() + i];
-                if (cellLabel[celli] >= 0 && nbr >= 0)
-                {
-                    const label r = find(celli);
-                    if (nbr < rootLabel[r])
-                    {
-                        rootLabel[r] = nbr;
-                        changed = true;
-                    }
-                }
-            }
-        }
-        update();
-        reduce(changed, orOp<bool>());
-    }
-
-    return cellLabel;
 }
 
 
@@ -658,7 +559,7 @@ void Foam::functionObjects::agglomerates::sample()
     const vector up(upDirection());
     const scalar t = time().value();
     const boolList mask(candidates(alpha));
-    const labelList region(regionLabels(mask));
+    const labelList region(connectedCells::regions(mesh_, mask));
 
     // Cells on a wall, cells with a dilute face neighbour below
     boolList wallCell;

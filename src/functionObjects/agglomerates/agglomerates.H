@@ -17,11 +17,11 @@ Description
     R_tau < 1, R_tau as shearYieldRatio takes it), two cells being connected
     when they share a face, also across processor (and cyclic) boundaries.
 
-    Parallel = serial.  The regions are found by a union-find over the
-    internal faces of each processor, then by min-label propagation of the
-    global cell numbers (globalIndex) over the coupled faces until no label
-    changes anywhere; the per-region sums are gathered to the master.  A
-    region is then numbered by its lowest cell, not by a cell number (the
+    Parallel = serial.  The regions are found by connectedCells (a
+    union-find over the internal faces of each processor, then min-label
+    propagation of the global cell numbers over the coupled faces until no
+    label changes anywhere); the per-region sums are gathered to the
+    master.  A region is then numbered by its lowest cell, not by a cell number (the
     decomposed cell order differs from the serial one): the regions of a
     sample are sorted by the centre (h, x, y, z) of their lowest cell, h
     the height along -g, each coordinate rounded to 1e-6 of the mesh's
@@ -240,10 +240,6 @@ private:
 
         //- The cells that may belong to an agglomerate
         boolList candidates(const scalarField& alpha) const;
-
-        //- Global region label per cell (-1: none), the smallest global
-        //  cell number of the region's cells
-        labelList regionLabels(const boolList& mask) const;
 
         //- Cells of \p mask with a wall face, and with a face neighbour
         //  below them that is a bubble cell (eps_s < bubbleAlpha)

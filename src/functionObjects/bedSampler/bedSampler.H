@@ -138,6 +138,11 @@ public:
             return alphaMin_;
         }
 
+        scalar emulsionAlpha() const
+        {
+            return emulsionAlpha_;
+        }
+
         //- The bed indicator of eps_s: 1 where eps_s > alphaMin, else 0
         static tmp<scalarField> bed
         (

@@ -7,6 +7,8 @@
 #include "fluidizationRegime.H"
 #include "strictEntries.H"
 #include "addToRunTimeSelectionTable.H"
+#include "connectedCells.H"
+#include "wordRe.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -58,6 +60,7 @@ Foam::functionObjects::fluidizationRegime::currentEvidence() const
     e.tensileCellFraction = tensileBatches_.value();
     e.bandFraction = bandFraction();
     e.liftVelocity = liftBatches_.value();
+    e.channelFraction = channelBatches_.value();
     return e;
 }
 
@@ -102,6 +105,10 @@ Foam::functionObjects::fluidizationRegime::classify
     (
         e.tensileCellFraction >= tensileFractionStationary_
      && e.meanSolidsSpeed <= speedMax_
+     && (
+            e.channelFraction >= channelFractionMin_
+         || e.alphaBed >= alphaFixedBed_
+        )
     )
     {
         return regime::stationary;
@@ -114,6 +121,7 @@ Foam::functionObjects::fluidizationRegime::classify
      && e.alphaSpread <= alphaSpreadMax_
      && mag(e.alphaBed - e.alphaEmulsion) <= alphaDifferenceMax_
      && e.meanSolidsSpeed <= speedMax_
+     && e.alphaBed < alphaFixedBed_
     )
     {
         return regime::bubblelessExpansion;
@@ -125,6 +133,79 @@ Foam::functionObjects::fluidizationRegime::classify
     }
 
     return regime::bubbling;
+}
+
+
+Foam::labelHashSet Foam::functionObjects::fluidizationRegime::readPatches
+(
+    const dictionary& dict,
+    const word& key,
+    const word& defaultName
+) const
+{
+    const List<wordRe> patterns
+    (
+        compat::getOrDefault<List<wordRe>>
+        (
+            dict, key, List<wordRe>(1, wordRe(defaultName))
+        )
+    );
+
+    const polyBoundaryMesh& patches = mesh_.boundaryMesh();
+    labelHashSet ids;
+    forAll(patches, patchi)
+    {
+        for (const wordRe& pattern : patterns)
+        {
+            if (pattern.match(patches[patchi].name()))
+            {
+                ids.insert(patchi);
+            }
+        }
+    }
+
+    if (ids.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' = " << patterns << " in " << dict.name()
+            << " selects no patch: valid are names or regular expressions"
+            << " of the mesh's patches " << patches.names()
+            << exit(FatalIOError);
+    }
+
+    return ids;
+}
+
+
+bool Foam::functionObjects::fluidizationRegime::channelled
+(
+    const scalarField& alpha
+) const
+{
+    boolList lean(alpha.size());
+    forAll(alpha, celli)
+    {
+        lean[celli] = alpha[celli] < channelAlpha_;
+    }
+
+    const labelList region(connectedCells::regions(mesh_, lean));
+    const labelHashSet fromDistributor
+    (
+        connectedCells::patchRegions(mesh_, region, distributorPatches_)
+    );
+    const labelHashSet toOutlet
+    (
+        connectedCells::patchRegions(mesh_, region, outletPatches_)
+    );
+
+    for (const label r : fromDistributor)
+    {
+        if (toOutlet.found(r))
+        {
+            return true;
+        }
+    }
+    return false;
 }
 
 
@@ -188,6 +269,11 @@ Foam::functionObjects::fluidizationRegime::fluidizationRegime
     bandWidth_(0.03),
     bandFractionMin_(0.6),
     liftVelocityMax_(0.005),
+    channelAlpha_(0.2),
+    channelFractionMin_(0.25),
+    alphaFixedBed_(0.5),
+    distributorPatches_(),
+    outletPatches_(),
     up_(Zero),
     alphaHistogram_(label(std::round(1/binWidth)), Zero),
     alphaMean_(0),
@@ -198,6 +284,7 @@ Foam::functionObjects::fluidizationRegime::fluidizationRegime
     speedBatches_(),
     tensileBatches_(),
     liftBatches_(),
+    channelBatches_(),
     windowStart_(-1),
     lastRegime_(-1)
 {
@@ -221,6 +308,7 @@ Foam::functionObjects::fluidizationRegime::fluidizationRegime
         // Added later than the rest of the state: an older state restarts
         // them afresh (readBatchState warns for liftBatches)
         readBatchState("liftBatches", liftBatches_);
+        readBatchState("channelBatches", channelBatches_);
         if (foundProperty("alphaHistogram"))
         {
             const scalarList h(getProperty<scalarList>("alphaHistogram"));
@@ -303,6 +391,19 @@ bool Foam::functionObjects::fluidizationRegime::read(const dictionary& dict)
         readBounded(dict, "bandFractionMin", 0.6, bounds(0, false, 1, false));
     liftVelocityMax_ =
         readBounded(dict, "liftVelocityMax", 0.005, bounds::finiteAbove(0));
+    channelAlpha_ = readBoundedBy
+    (
+        dict, "channelAlpha", 0.2,
+        bounds(0, true, bed_.emulsionAlpha(), false), "", " (emulsionAlpha)"
+    );
+    channelFractionMin_ = readBounded
+    (
+        dict, "channelFractionMin", 0.25, bounds(0, false, 1, false)
+    );
+    alphaFixedBed_ =
+        readBounded(dict, "alphaFixedBed", 0.5, bounds(0, true, 1, false));
+    distributorPatches_ = readPatches(dict, "distributorPatches", "inlet");
+    outletPatches_ = readPatches(dict, "outletPatches", "outlet");
     up_ = upDirection();
 
     wordList own
@@ -310,7 +411,9 @@ bool Foam::functionObjects::fluidizationRegime::read(const dictionary& dict)
         "U", "pTensile", "pCompressive", "FBubbling", "FBubbleless",
         "alphaSpreadMax", "alphaDifferenceMax", "speedMax",
         "tensileFractionStationary", "RtauCells", "bandWidth",
-        "bandFractionMin", "liftVelocityMax", "upDirection"
+        "bandFractionMin", "liftVelocityMax", "upDirection", "channelAlpha",
+        "channelFractionMin", "alphaFixedBed", "distributorPatches",
+        "outletPatches"
     });
     own.append(bedSampler::entries());
     own.append(RtauSource::entries());
@@ -406,6 +509,8 @@ void Foam::functionObjects::fluidizationRegime::sample()
     const scalar liftNum = gSum(alphaV*(tU().field() & up_));
     const scalar liftDen = gSum(alphaV);
 
+    const scalar channel = channelled(alpha) ? 1 : 0;
+
     nSamples_ += 1;
 
     FBatches_.add(nBelowOne, nSampled);
@@ -414,6 +519,7 @@ void Foam::functionObjects::fluidizationRegime::sample()
     speedBatches_.add(bedSums.bedAlphaSpeedV, bedSums.bedAlphaV);
     tensileBatches_.add(nTensile, nBed);
     liftBatches_.add(liftNum, liftDen);
+    channelBatches_.add(channel, 1);
     if (windowStart_ < 0)
     {
         windowStart_ = time().value();
@@ -436,7 +542,8 @@ void Foam::functionObjects::fluidizationRegime::sample()
         << " meanSolidsSpeed = " << e.meanSolidsSpeed
         << " tensileCellFraction = " << e.tensileCellFraction
         << " bandFraction = " << e.bandFraction
-        << " liftVelocity = " << e.liftVelocity << endl;
+        << " liftVelocity = " << e.liftVelocity
+        << " channelFraction = " << e.channelFraction << endl;
 
     if (Pstream::master())
     {
@@ -452,7 +559,8 @@ void Foam::functionObjects::fluidizationRegime::sample()
                 " F_drift alphaBed_drift alphaEmulsion_drift"
                 " meanSolidsSpeed_drift tensileCellFraction_drift"
                 " bandFraction liftVelocity liftVelocity_stdErr"
-                " liftVelocity_drift"
+                " liftVelocity_drift channelFraction channelFraction_stdErr"
+                " channelFraction_drift"
             );
         }
 
@@ -479,7 +587,10 @@ void Foam::functionObjects::fluidizationRegime::sample()
             << ' ' << e.bandFraction
             << ' ' << e.liftVelocity
             << ' ' << liftBatches_.standardError()
-            << ' ' << liftBatches_.drift() << endl;
+            << ' ' << liftBatches_.drift()
+            << ' ' << e.channelFraction
+            << ' ' << channelBatches_.standardError()
+            << ' ' << channelBatches_.drift() << endl;
     }
 }
 
@@ -501,6 +612,7 @@ void Foam::functionObjects::fluidizationRegime::writeState()
     setPreciseProperty("speedBatches", speedBatches_.state());
     setPreciseProperty("tensileBatches", tensileBatches_.state());
     setPreciseProperty("liftBatches", liftBatches_.state());
+    setPreciseProperty("channelBatches", channelBatches_.state());
     setPreciseProperty("alphaHistogram", alphaHistogram_);
 }
 

@@ -42,6 +42,7 @@ Description
     uncertainty.  alphaSpread, a pooled spread, has none.  Then
 
           bandFraction liftVelocity liftVelocity_stdErr liftVelocity_drift
+          channelFraction channelFraction_stdErr channelFraction_drift
 
     (added after the columns above, so that their positions stay).
 
@@ -73,18 +74,29 @@ Description
       centre of mass over the window divided by its length: about 0 in any
       bed that stays on the distributor, the plug's speed in a bed that
       lifts off as one body (a cohesive bed on frictionless walls at
-      u > u_mf, docs/model-identification.md).
+      u > u_mf, docs/model-identification.md);
+    - channelFraction: the fraction of the samples in which a gas channel
+      runs from the distributor to the freeboard: one connected region
+      (face neighbours, across processors: connectedCells) of lean cells
+      (eps_s < channelAlpha) holds a cell next to a distributorPatches
+      patch and a cell next to an outletPatches patch.  A bed held still on
+      the distributor at u > u_mf passes the gas through such a channel:
+      without one the excess pressure drop lifts it (liftedPlug) or
+      fluidizes it.
 
     Decision rule, applied in this order to the running values:
 
     0. liftedPlug           if liftVelocity >= liftVelocityMax;
     1. stationary           if tensileCellFraction >= tensileFractionStationary
-                            and meanSolidsSpeed <= speedMax;
+                            and meanSolidsSpeed <= speedMax
+                            and (channelFraction >= channelFractionMin
+                                 or alphaBed >= alphaFixedBed);
     2. bubblelessExpansion  if F >= FBubbleless
                             and bandFraction >= bandFractionMin
                             and alphaSpread <= alphaSpreadMax
                             and |alphaBed - alphaEmulsion| <= alphaDifferenceMax
-                            and meanSolidsSpeed <= speedMax;
+                            and meanSolidsSpeed <= speedMax
+                            and alphaBed < alphaFixedBed;
     3. bubblingClustering   if F >= FBubbling;
     4. bubbling             otherwise (F < FBubbling).
 
@@ -97,6 +109,17 @@ Description
     1 to 3 s; the beds that stayed: -0.007 to +0.005 m/s, the upper end a
     partly lifted (960, 0.05) bed, just under the threshold).
 
+    The study's stationary bed is not fluidized: the gas bypasses it
+    through channels, or it sits on the distributor as one body.  A still
+    tensile bed is therefore stationary when it is channelled
+    (channelFractionMin 0.25: the 12 bubbling and clustering beds of the
+    8 d_p screening had a channel in 0 of 21 samples each, the channelled
+    (3840, 0.3) bed in 0.48 +- 0.11 of them) or when it has not expanded
+    (alphaBed >= alphaFixedBed, 0.5 = the kinetic theory's alphaMinFriction,
+    above which the solids keep enduring contacts: the packed (3840, 0.3)
+    bed of the source reading, 0.569, against 0.37 to 0.38 for the still
+    expanded (3840, 0.01) beds); a bubble-less bed is expanded.
+
     Every comparison is inclusive: a value exactly at a threshold meets
     the criterion that threshold bounds (F = FBubbling is
     bubblingClustering, speed = speedMax is at rest).  The study gives
@@ -108,12 +131,13 @@ Description
     entry names); docs/reference-case.md gives the study's criteria.
 
     Restart: the running sums, each once, in the function-object state:
-    the six batch-means states (FBatches, alphaBedBatches, ...,
-    liftBatches; their sums are those of the averages), the pooled mean and
+    the seven batch-means states (FBatches, alphaBedBatches, ...,
+    liftBatches, channelBatches; their sums are those of the averages), the pooled mean and
     M2 of eps_s, the eps_s histogram of the bed volume (alphaHistogram), the
     window start and RtauCells (a restart with another RtauCells is a
-    fatal error).  A state without alphaHistogram or liftBatches (written
-    before they existed) restarts them afresh, with a warning.  A state
+    fatal error).  A state without alphaHistogram, liftBatches or
+    channelBatches (written before they existed) restarts them afresh, with
+    a warning.  A state
     written before the standard errors existed (the list sums alone) still
     restarts: its sums continue the averages, the errors start afresh
     (with a warning).
@@ -136,6 +160,11 @@ Usage
         speedMax                    0.01;   // m/s, >= 0
         tensileFractionStationary   0.5;    // [0, 1]
         liftVelocityMax             0.005;  // m/s, > 0 and finite
+        channelAlpha                0.2;    // (0, emulsionAlpha]
+        channelFractionMin          0.25;   // [0, 1]
+        alphaFixedBed               0.5;    // (0, 1]
+        distributorPatches          (inlet); // patch names or regexps
+        outletPatches               (outlet);
         // upDirection              (0 1 0); // default: -g
         RtauCells                   bed;    // bed or all: the cells F
                                             // samples
@@ -218,6 +247,9 @@ public:
 
         //- Upward velocity of the solids' centre of mass [m/s]
         scalar liftVelocity;
+
+        //- Fraction of the samples with a gas channel through the bed
+        scalar channelFraction;
     };
 
     //- Width of the bins of the eps_s histogram
@@ -252,6 +284,13 @@ private:
         scalar bandWidth_;
         scalar bandFractionMin_;
         scalar liftVelocityMax_;
+        scalar channelAlpha_;
+        scalar channelFractionMin_;
+        scalar alphaFixedBed_;
+
+        //- The patches the gas enters and leaves by
+        labelHashSet distributorPatches_;
+        labelHashSet outletPatches_;
 
         //- Unit vector against gravity
         vector up_;
@@ -281,6 +320,9 @@ private:
         //- liftVelocity: sum(eps_s (u_s . e_up) V)/sum(eps_s V), all cells
         batchMeans liftBatches_;
 
+        //- channelFraction: 1 per sample with a channel, over 1 per sample
+        batchMeans channelBatches_;
+
         //- Time of the first sample of the window (restart state)
         scalar windowStart_;
 
@@ -298,6 +340,18 @@ private:
 
         //- The regime from the evidence
         regime classify(const evidence& e) const;
+
+        //- The patches an entry of patch names or regular expressions
+        //  selects (fatal error when it selects none)
+        labelHashSet readPatches
+        (
+            const dictionary& dict,
+            const word& key,
+            const word& defaultName
+        ) const;
+
+        //- Is there a gas channel from the distributor to the outlet?
+        bool channelled(const scalarField& alpha) const;
 
         //- Restore the state of a state written before the standard errors
         //  existed (entry sums alone)
