@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from test_functionObjects import read_dat, write_field
+from test_functionObjects import post_parallel, read_dat, write_field
 
 from conftest import FOAM_ENV, TOP, Runner
 
@@ -279,22 +279,7 @@ def test_serial_equals_parallel(site_foam: Runner, known: Path) -> None:
         write_frame(c, "2", [EMULSION, WALL, CAP, U_SHAPE, rect(6, 7, 11, 11)])
     site_foam(["decomposePar", "-time", "1:2"], cwd=par, log="log.decomposePar")
     post(site_foam, serial)
-    site_foam(
-        [
-            "mpirun",
-            "--allow-run-as-root",
-            "--oversubscribe",
-            "-np",
-            "2",
-            "postProcess",
-            "-func",
-            "agglomerates",
-            "-noZero",
-            "-parallel",
-        ],
-        cwd=par,
-        log="log.post",
-    )
+    post_parallel(site_foam, par, "agglomerates")
     a, b = regions(serial), regions(par)
     assert len(a) == len(b) == 10
     for ra, rb in zip(a, b, strict=True):

@@ -162,6 +162,37 @@ def post(runner: Runner, case: Path, func: str, *extra: str) -> None:
     )
 
 
+def decompose(runner: Runner, case: Path, n: str) -> None:
+    """Split the saved times 1:4 over two ranks, simple (n: ranks per axis)."""
+    (case / "system/decomposeParDict").write_text(
+        "FoamFile { version 2.0; format ascii; class dictionary;"
+        " object decomposeParDict; }\n"
+        "numberOfSubdomains 2;\nmethod simple;\n"
+        f"coeffs {{ n ({n}); }}\nsimpleCoeffs {{ n ({n}); delta 0.001; }}\n"
+    )
+    runner(["decomposePar", "-time", "1:4"], cwd=case, log="log.decomposePar")
+
+
+def post_parallel(runner: Runner, case: Path, func: str) -> None:
+    """postProcess -func on the two ranks of a decomposed case."""
+    runner(
+        [
+            "mpirun",
+            "--allow-run-as-root",
+            "--oversubscribe",
+            "-np",
+            "2",
+            "postProcess",
+            "-func",
+            func,
+            "-noZero",
+            "-parallel",
+        ],
+        cwd=case,
+        log=f"log.{func}",
+    )
+
+
 def test_variance_of_alternating_velocity(site_foam: Runner, synthetic: Path) -> None:
     post(site_foam, synthetic, "solidsVelocityVariance")
     # weights 0.5, 0.25: U_s = (2/3, 7/3); var = w1 w2/(w1+w2)^2 d^2, d = (1, 2)
@@ -598,30 +629,9 @@ def test_gas_channel_serial_equals_parallel(
     """The channels cross the boundary of two ranks (split in height): each
     is found as on one rank, the straight one and the one that turns."""
     par = clone(channelled_bed, tmp_path / "channel-parallel")
-    (par / "system/decomposeParDict").write_text(
-        "FoamFile { version 2.0; format ascii; class dictionary;"
-        " object decomposeParDict; }\n"
-        "numberOfSubdomains 2;\nmethod simple;\n"
-        "coeffs { n (1 2 1); }\nsimpleCoeffs { n (1 2 1); delta 0.001; }\n"
-    )
-    site_foam(["decomposePar", "-time", "1:4"], cwd=par, log="log.decomposePar")
+    decompose(site_foam, par, "1 2 1")
     post(site_foam, channelled_bed, "fluidizationRegime")
-    site_foam(
-        [
-            "mpirun",
-            "--allow-run-as-root",
-            "--oversubscribe",
-            "-np",
-            "2",
-            "postProcess",
-            "-func",
-            "fluidizationRegime",
-            "-noZero",
-            "-parallel",
-        ],
-        cwd=par,
-        log="log.post",
-    )
+    post_parallel(site_foam, par, "fluidizationRegime")
     a = read_dat(out(channelled_bed, "fluidizationRegime", "regime.dat"))
     b = read_dat(out(par, "fluidizationRegime", "regime.dat"))
     header, rows = b
@@ -799,31 +809,10 @@ def test_serial_equals_parallel(
     # decomposePar writes the processor fields with the case's precision
     set_control(case, "", writePrecision="17")
     par = clone(case, tmp_path / "random-parallel")
-    (par / "system/decomposeParDict").write_text(
-        "FoamFile { version 2.0; format ascii; class dictionary;"
-        " object decomposeParDict; }\n"
-        "numberOfSubdomains 2;\nmethod simple;\n"
-        "coeffs { n (2 1 1); }\nsimpleCoeffs { n (2 1 1); delta 0.001; }\n"
-    )
-    site_foam(["decomposePar", "-time", "1:4"], cwd=par, log="log.decomposePar")
+    decompose(site_foam, par, "2 1 1")
     for func in ALL_FUNCS:
         post(site_foam, case, func)
-        site_foam(
-            [
-                "mpirun",
-                "--allow-run-as-root",
-                "--oversubscribe",
-                "-np",
-                "2",
-                "postProcess",
-                "-func",
-                func,
-                "-noZero",
-                "-parallel",
-            ],
-            cwd=par,
-            log=f"log.{func}",
-        )
+        post_parallel(site_foam, par, func)
     assert_same_outputs(case, par, rtol=1e-11)
 
 

@@ -173,6 +173,16 @@ def _at_most(name: str, value: float | None, limit: float) -> tuple[bool, str]:
     return ok, f"{name} = {value:.4g} {'<=' if ok else '>'} {limit:g}"
 
 
+def _at_least(
+    name: str, value: float | None, limit: float, missing: str = ""
+) -> tuple[bool, str]:
+    """``value >= limit`` (False when not measured) and the reason."""
+    if value is None or not math.isfinite(value):
+        return False, f"{name} not measured{missing}"
+    ok = value >= limit
+    return ok, f"{name} = {value:.4g} {'>=' if ok else '<'} {limit:g}"
+
+
 def classify(
     evidence: Evidence, thresholds: Thresholds | None = None
 ) -> Classification:
@@ -194,31 +204,17 @@ def classify(
     speed = None if e.meanSolidsSpeed is None else abs(e.meanSolidsSpeed)
     at_rest, why_rest = _at_most("meanSolidsSpeed", speed, t.speedMax)
 
-    tcf = e.tensileCellFraction
-    if tcf is None or not math.isfinite(tcf):
-        why_tension = "tensileCellFraction not measured: stationary not tested"
-        tension = False
-    else:
-        tension = tcf >= t.tensileFractionStationary
-        why_tension = (
-            f"tensileCellFraction = {tcf:.4g} "
-            f"{'>=' if tension else '<'} {t.tensileFractionStationary:g}"
-        )
-    channel = e.channelFraction
-    if channel is None or not math.isfinite(channel):
-        channelled, why_channel = False, "channelFraction not measured"
-    else:
-        channelled = channel >= t.channelFractionMin
-        why_channel = (
-            f"channelFraction = {channel:.4g} "
-            f"{'>=' if channelled else '<'} {t.channelFractionMin:g}"
-        )
+    tension, why_tension = _at_least(
+        "tensileCellFraction",
+        e.tensileCellFraction,
+        t.tensileFractionStationary,
+        ": stationary not tested",
+    )
+    channelled, why_channel = _at_least(
+        "channelFraction", e.channelFraction, t.channelFractionMin
+    )
+    fixed, why_fixed = _at_least("alphaBed", e.alphaBed, t.alphaFixedBed)
     bed = e.alphaBed
-    if bed is None or not math.isfinite(bed):
-        fixed, why_fixed = False, "alphaBed not measured"
-    else:
-        fixed = bed >= t.alphaFixedBed
-        why_fixed = f"alphaBed = {bed:.4g} {'>=' if fixed else '<'} {t.alphaFixedBed:g}"
     if tension and at_rest and (channelled or fixed):
         return Classification(
             "stationary",
