@@ -46,7 +46,7 @@ BENCH = TOP / "bench"
 TUTORIALS = TOP / "tutorials" / "cohesiveFluidisedBed"
 CASE_2D = TUTORIALS / "liBed2D"
 CASE_PSEUDO = TUTORIALS / "liBedPseudo2D"
-LAMBERTW_REFERENCE = TOP / "tests" / "lambertW" / "reference.dat"
+LAMBERTW_REFERENCE = TOP / "tests" / "fixtures" / "lambertW" / "reference.dat"
 
 COHESIVE_SOLVER = "cohesiveTwoPhaseEulerFoam"
 STOCK_SOLVER = "twoPhaseEulerFoam"
@@ -825,7 +825,7 @@ def section_lambertw(bench: Bench, mode: Mode, repeats: int, rows: list[Row]) ->
                         "in [1e-12, 1e12]"
                         if is_rate
                         else f"against {n_ref} mpmath values "
-                        "(tests/lambertW/reference.dat)"
+                        "(tests/fixtures/lambertW/reference.dat)"
                     ),
                 )
             )

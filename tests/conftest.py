@@ -116,6 +116,40 @@ def of12_has(test: str, what: str) -> None:
         pytest.skip(f"OpenFOAM-12 {what}: {OF12_BUILD_HINT}")
 
 
+# ---------------------------------------------------------------------------
+# The pictures of a case (test_case_pictures.py, test_main_job.py)
+
+TUTORIAL = TOP / "tutorials" / "cohesiveFluidisedBed" / "liBed2D"
+PNGS = (
+    "voidage.png",
+    "snapshots.png",
+    "tensile.png",
+    "voidageMean.png",
+    "cdf.png",
+    "profile.png",
+)
+
+
+def png_size(path: Path) -> tuple[int, int]:
+    import matplotlib.image  # only the picture tests pay for matplotlib
+
+    image = matplotlib.image.imread(path)
+    return image.shape[1], image.shape[0]
+
+
+def assert_picture(path: Path, min_bytes: int = 15_000) -> None:
+    import matplotlib.image
+    import numpy as np
+
+    assert path.is_file(), path
+    assert path.stat().st_size > min_bytes, (path, path.stat().st_size)
+    width, height = png_size(path)
+    assert width >= 400 and height >= 400, (path, width, height)
+    image = matplotlib.image.imread(path)
+    # not a blank canvas: many distinct colours
+    assert len(np.unique(image.reshape(-1, image.shape[-1]), axis=0)) > 50
+
+
 def pytest_report_header() -> list[str]:
     """Which platforms this run tests (issue 17): v1912 always, OpenFOAM-12
     when etc/setup --platform openfoam-12 has built it."""

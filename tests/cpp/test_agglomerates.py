@@ -5,7 +5,7 @@ diameters), d_p = 0.1 mm, with fields written here: known blobs of dense
 (eps_s 0.55), tensile (p_s = pTensile + pCompressive = -1 Pa) cells in a bed
 of eps_s 0.5 under compression, dilute freeboard from row 12.  postProcess
 checks the figures, serial against decomposed; the stand-in solver
-Test-agglomerates (tests/functionObjects) checks tracking across restarts.
+Test-agglomerates (tests/apps) checks tracking across restarts.
 """
 
 from __future__ import annotations
@@ -538,23 +538,6 @@ def test_missing_particle_diameter(site_foam: Runner, known: Path) -> None:
 
 # --------------------------------------------------------------------------
 # Pictures
-
-
-def test_outline_segments_follow_the_cell_edges() -> None:
-    from cohesivefoam import case_pictures as pictures
-
-    iy, ix = np.divmod(np.arange(16), 4)
-    grid = pictures.make_grid(np.c_[(ix + 0.5) * DX, (iy + 0.5) * DX, np.zeros(16)])
-    mask = np.zeros(16, dtype=bool)
-    mask[[5, 6, 9, 10]] = True  # the middle 2 x 2 block
-    segments = pictures.outline_segments(grid, mask)
-    assert len(segments) == 8
-    xs = {x for seg in segments for x, _ in seg}
-    ys = {y for seg in segments for _, y in seg}
-    assert min(xs) == pytest.approx(DX) and max(xs) == pytest.approx(3 * DX)
-    assert min(ys) == pytest.approx(DX) and max(ys) == pytest.approx(3 * DX)
-    length = sum(math.dist(a, b) for a, b in segments)
-    assert length == pytest.approx(8 * DX)
 
 
 def test_pictures_of_the_agglomerates(site_foam: Runner, known: Path) -> None:

@@ -28,9 +28,9 @@ import test_cohesionModels as tcm
 
 from conftest import TOP, Runner, of12, of12_has
 
-APP = TOP / "tests/cohesionModels/Test-cohesionModels"
+APP = TOP / "tests/apps/Test-cohesionModels"
 STEPS = 10  # time steps of the fluidisedBed runs
-# The states of tests/test_cohesionModels.py plus both sides of eps_c
+# The states of tests/cpp/test_cohesionModels.py plus both sides of eps_c
 STATES = [*tcm.STATES, (0.6, 1e-3, 1.0), (0.61, 1e-3, 1.0)]
 SWITCHES = {
     # tau_y = 0: x = a_w rho Theta/tau_small must stay finite on both

@@ -2,7 +2,7 @@
 parsing and checking before anything is written, the product of several
 switches, the values reaching each point's dictionaries, the names and the
 regime-map.csv column, resume and plots; the fake solver of
-tests/studytool runs the points."""
+tests/fixtures/studytool runs the points."""
 
 from __future__ import annotations
 
@@ -14,8 +14,8 @@ import subprocess
 from pathlib import Path
 
 import pytest
+from fake_study import COHESIVEFOAM, TEMPLATE, one_line_error, regime_map
 from foamlib import FoamFile
-from test_studytool import COHESIVEFOAM, TEMPLATE, one_line_error, regime_map
 
 from cohesivefoam import switches
 from cohesivefoam.study import Point, make_points

@@ -1,6 +1,6 @@
 """src/compat/cohesiveFoamCompat.H: one spelling for the v1912 and
 OpenFOAM-12 APIs (getOrDefault/lookupOrDefault, get/lookup, readEntry,
-findObject, Enum).  tests/compat/Test-compat prints what each call returns;
+findObject, Enum).  tests/apps/Test-compat prints what each call returns;
 both platforms must print the same.
 
 On v1912 the test application is built by ./Allwmake.  Against OpenFOAM-12
@@ -18,7 +18,7 @@ import pytest
 
 from conftest import TOP, Runner, of12, of12_has
 
-APP = TOP / "tests/compat/Test-compat"
+APP = TOP / "tests/apps/Test-compat"
 GOOD = "a 1.5;\nn 3;\nw hello;\nm exact;\n"
 EXPECTED = [
     "a 1.5",
@@ -71,7 +71,7 @@ def test_compiles_against_openfoam12_headers() -> None:
         "-Wall -Wextra -Wold-style-cast -Wno-unused-parameter -Werror "
         '-I"$1/src/compat" -I"$WM_PROJECT_DIR/src/OpenFOAM/lnInclude" '
         '-I"$WM_PROJECT_DIR/src/OSspecific/POSIX/lnInclude" '
-        '-fsyntax-only "$1/tests/compat/Test-compat/Test-compat.C"',
+        '-fsyntax-only "$1/tests/apps/Test-compat/Test-compat.C"',
         "_",
         str(TOP),
     )

@@ -14,7 +14,8 @@ from pathlib import Path
 
 import pytest
 
-TOP = Path(__file__).resolve().parent.parent
+from conftest import TOP
+
 SECTIONS = (
     "step",
     "instructions",

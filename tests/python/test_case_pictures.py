@@ -1,30 +1,19 @@
 """The pictures of one case (cohesivefoam.case_pictures), drawn from small
 synthetic cases whose fields are known, so that what the pictures compute
-can be checked.  The main job that draws them: test_main_job.py.
+can be checked.  The main job that draws them: tests/cases/test_main_job.py.
 """
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
-import matplotlib.image
 import numpy as np
 import pytest
 
 from cohesivefoam import case_pictures, cli
 from cohesivefoam.summary import summary_lines
-from conftest import TOP, Runner
-
-TUTORIAL = TOP / "tutorials" / "cohesiveFluidisedBed" / "liBed2D"
-PNGS = (
-    "voidage.png",
-    "snapshots.png",
-    "tensile.png",
-    "voidageMean.png",
-    "cdf.png",
-    "profile.png",
-)
-
+from conftest import PNGS, TUTORIAL, Runner, assert_picture, png_size
 
 # ---------------------------------------------------------------------------
 # Synthetic cases
@@ -108,21 +97,6 @@ def synthetic_case(tmp_path: Path) -> Path:
             write_scalar(d / "Rtau.particles", rtau)
     write_vector(case / f"{TIMES[-1]:g}" / "C", centres())
     return case
-
-
-def _png_size(path: Path) -> tuple[int, int]:
-    image = matplotlib.image.imread(path)
-    return image.shape[1], image.shape[0]
-
-
-def _assert_picture(path: Path, min_bytes: int = 15_000) -> None:
-    assert path.is_file(), path
-    assert path.stat().st_size > min_bytes, (path, path.stat().st_size)
-    width, height = _png_size(path)
-    assert width >= 400 and height >= 400, (path, width, height)
-    image = matplotlib.image.imread(path)
-    # not a blank canvas: many distinct colours
-    assert len(np.unique(image.reshape(-1, image.shape[-1]), axis=0)) > 50
 
 
 # ---------------------------------------------------------------------------
@@ -230,9 +204,9 @@ def test_make_pictures_writes_every_png(synthetic_case: Path) -> None:
     assert sorted(p.name for p in written) == sorted(PNGS)
     for path in written:
         assert path.parent == synthetic_case / "pictures"
-        _assert_picture(path, min_bytes=8_000)
+        assert_picture(path, min_bytes=8_000)
     # the tall bed gives tall map pictures
-    width, height = _png_size(synthetic_case / "pictures" / "voidage.png")
+    width, height = png_size(synthetic_case / "pictures" / "voidage.png")
     assert height > width
 
 
@@ -286,3 +260,25 @@ def test_summary_lists_pictures_and_paraview(synthetic_case: Path) -> None:
     lines = dict(summary_lines(synthetic_case))
     assert "voidage.png" in lines["pictures"]
     assert lines["ParaView"].endswith("bed.foam")
+
+
+# ---------------------------------------------------------------------------
+# The outlines of the agglomerates (their pictures: tests/cpp/test_agglomerates.py)
+
+
+def test_outline_segments_follow_the_cell_edges() -> None:
+    dx = 1e-3  # the 1 mm cells of tests/cpp/test_agglomerates.py
+    iy, ix = np.divmod(np.arange(16), 4)
+    grid = case_pictures.make_grid(
+        np.c_[(ix + 0.5) * dx, (iy + 0.5) * dx, np.zeros(16)]
+    )
+    mask = np.zeros(16, dtype=bool)
+    mask[[5, 6, 9, 10]] = True  # the middle 2 x 2 block
+    segments = case_pictures.outline_segments(grid, mask)
+    assert len(segments) == 8
+    xs = {x for seg in segments for x, _ in seg}
+    ys = {y for seg in segments for _, y in seg}
+    assert min(xs) == pytest.approx(dx) and max(xs) == pytest.approx(3 * dx)
+    assert min(ys) == pytest.approx(dx) and max(ys) == pytest.approx(3 * dx)
+    length = sum(math.dist(a, b) for a, b in segments)
+    assert length == pytest.approx(8 * dx)

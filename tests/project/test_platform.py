@@ -30,7 +30,7 @@ def test_user_library_outside_repo_selected_by_stock_solver(
     tmp_path: Path, stock_fluidised_bed: Path
 ) -> None:
     src = tmp_path / "uniformRadial"
-    shutil.copytree(TOP / "tests/userLibrary/uniformRadial", src)
+    shutil.copytree(TOP / "tests/fixtures/userLibrary/uniformRadial", src)
     env = dict(FOAM_ENV)
     env["FOAM_USER_LIBBIN"] = str(tmp_path / "lib")
     env["LD_LIBRARY_PATH"] = f"{tmp_path / 'lib'}:{env['LD_LIBRARY_PATH']}"

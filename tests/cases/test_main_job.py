@@ -9,11 +9,10 @@ import time
 from pathlib import Path
 
 import pytest
-from test_case_pictures import PNGS, TUTORIAL, _assert_picture
 
 from cohesivefoam.regimes import REGIMES
 from cohesivefoam.summary import format_summary, summary_lines
-from conftest import FOAM_ENV, TOP
+from conftest import FOAM_ENV, PNGS, TOP, TUTORIAL, assert_picture
 
 # ---------------------------------------------------------------------------
 # The main job
@@ -84,7 +83,7 @@ def test_main_job(tmp_path: Path) -> None:
 
     # Pictures
     for name in PNGS:
-        _assert_picture(case / "pictures" / name)
+        assert_picture(case / "pictures" / name)
 
     # Progress (plain lines when not a terminal) and the summary
     assert "t = 0.02 / 0.02 s (100 %)" in out

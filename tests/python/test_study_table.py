@@ -9,7 +9,7 @@ import subprocess
 from pathlib import Path
 
 import pytest
-from test_studytool import COHESIVEFOAM, one_line_error
+from fake_study import COHESIVEFOAM, one_line_error
 
 from cohesivefoam import analysis, study, switches
 from cohesivefoam.study_table import with_error

@@ -1,24 +1,23 @@
 """Lambert W (src/lambertW) against stored mpmath references.
 
-reference.dat was written by tests/lambertW/make_reference.py with mpmath at
+reference.dat was written by tests/fixtures/lambertW/make_reference.py with mpmath at
 50 digits, independently of the C++ code.
 """
 
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-from conftest import Runner
+from conftest import TOP, Runner
 
-HERE = Path(__file__).resolve().parent / "lambertW"
+REFERENCE = TOP / "tests/fixtures/lambertW/reference.dat"
 
 
 def _reference() -> np.ndarray:
-    return np.loadtxt(HERE / "reference.dat", comments="#")
+    return np.loadtxt(REFERENCE, comments="#")
 
 
 def _evaluate(foam: Runner, xs: list[str]) -> np.ndarray:
@@ -31,7 +30,7 @@ def table(foam: Runner) -> tuple[np.ndarray, np.ndarray]:
     ref = _reference()
     xs = [
         line.split()[0]
-        for line in (HERE / "reference.dat").read_text().splitlines()
+        for line in (REFERENCE).read_text().splitlines()
         if not line.startswith("#")
     ]
     return ref, _evaluate(foam, xs)
