@@ -16,23 +16,58 @@ from conftest import FOAM_ENV, TOP
 
 RUFF = TOP / ".venv/bin/ruff"
 
-#: the C++ of the project (build products and lnInclude links left out)
-CPP_DIRS = ("src", "applications", "tests", "bench")
+#: where the project's C++ lives; every tracked C++ file must be under one
+#: (test_cpp_walk_covers_every_tracked_source)
+CPP_DIRS = ("src", "applications", "tests", "bench", "tutorials", "etc")
+CPP_SUFFIXES = {".C", ".H", ".c", ".h", ".cc", ".hh", ".cpp", ".hpp", ".cxx"}
+#: build products, OpenFOAM's lnInclude links and run output are not sources
+NOT_SOURCES = {"lnInclude", "Make", "platforms", "dynamicCode", "run"}
 BANNER_TOP = "/*" + "-" * 75 + "*\\"
-COPYRIGHT = "  Copyright (C) 2026 cohesiveFoam contributors"
-LICENCE = "GPL-3.0-or-later"
+BANNER = (
+    BANNER_TOP,
+    "  cohesiveFoam: cohesive powder fluidization with the two-fluid model",
+    "  Copyright (C) 2026 cohesiveFoam contributors",
+    "  License GPL-3.0-or-later: GNU General Public License v3 or later (COPYING)",
+)
+#: the banner's fifth line: more header sections follow, or the banner ends
+BANNER_NEXT = ("-" * 79, "\\*" + "-" * 75 + "*/")
+MAX_COLUMNS = 80
 
 
-def cpp_files() -> list[Path]:
-    files = [
+def cpp_files(top: Path = TOP) -> list[Path]:
+    """The C++ sources under top's CPP_DIRS."""
+    return [
         p
         for d in CPP_DIRS
-        for p in sorted((TOP / d).rglob("*.[CH]"))
-        if not {"lnInclude", "Make", "platforms"} & set(p.relative_to(TOP).parts)
+        for p in sorted((top / d).rglob("*"))
+        if p.suffix in CPP_SUFFIXES
+        and p.is_file()
         and not p.is_symlink()
+        and not NOT_SOURCES & set(p.relative_to(top).parts)
     ]
-    assert len(files) > 40  # the walk found the tree
-    return files
+
+
+def line_problems(text: str, where: str) -> list[str]:
+    """Lines longer than MAX_COLUMNS, tabs and trailing white space, each
+    as 'where:line: what'."""
+    bad = []
+    for n, line in enumerate(text.split("\n"), 1):
+        at = f"{where}:{n}"
+        if len(line) > MAX_COLUMNS:
+            bad.append(f"{at}: {len(line)} columns")
+        if "\t" in line:
+            bad.append(f"{at}: tab")
+        if line != line.rstrip():
+            bad.append(f"{at}: trailing white space")
+    return bad
+
+
+def has_banner(text: str) -> bool:
+    """The file opens with the project's banner, line for line."""
+    head = text.split("\n")[: len(BANNER) + 1]
+    return tuple(head[: len(BANNER)]) == BANNER and (
+        len(head) > len(BANNER) and head[len(BANNER)] in BANNER_NEXT
+    )
 
 
 def test_ruff_format() -> None:
@@ -52,38 +87,97 @@ def test_ruff_check() -> None:
     assert proc.returncode == 0, proc.stdout + proc.stderr
 
 
+def test_cpp_walk_covers_every_tracked_source() -> None:
+    """No tracked C++ file escapes the style checks below."""
+    proc = subprocess.run(
+        ["git", "ls-files", "-z"], cwd=TOP, capture_output=True, text=True
+    )
+    if proc.returncode != 0:
+        pytest.skip("not a git checkout")
+    tracked = {
+        TOP / name
+        for name in proc.stdout.split("\0")
+        if Path(name).suffix in CPP_SUFFIXES and not (TOP / name).is_symlink()
+    }
+    assert tracked <= set(cpp_files()), sorted(tracked - set(cpp_files()))
+
+
 def test_cpp_lines() -> None:
     """<= 80 columns, no tab, no trailing white space (file:line listed)."""
-    bad = []
-    for path in cpp_files():
-        for n, line in enumerate(path.read_text().split("\n"), 1):
-            where = f"{path.relative_to(TOP)}:{n}"
-            if len(line) > 80:
-                bad.append(f"{where}: {len(line)} columns")
-            if "\t" in line:
-                bad.append(f"{where}: tab")
-            if line != line.rstrip():
-                bad.append(f"{where}: trailing white space")
+    files = cpp_files()
+    assert len(files) > 40  # the walk found the tree
+    bad = [
+        problem
+        for path in files
+        for problem in line_problems(path.read_text(), str(path.relative_to(TOP)))
+    ]
     assert not bad, "\n".join(bad)
 
 
 def test_cpp_banner() -> None:
-    """Every C++ file opens with the banner: copyright and licence lines."""
-    bad = []
-    for path in cpp_files():
-        head = path.read_text().split("\n")[:8]
-        if (
-            head[0] != BANNER_TOP
-            or COPYRIGHT not in head
-            or not any(LICENCE in line for line in head)
-        ):
-            bad.append(str(path.relative_to(TOP)))
+    """Every C++ file opens with the project's licence banner."""
+    bad = [
+        str(path.relative_to(TOP))
+        for path in cpp_files()
+        if not has_banner(path.read_text())
+    ]
     assert not bad, "without the banner:\n" + "\n".join(bad)
     assert (
         (TOP / "COPYING")
         .read_text()
         .startswith(" " * 20 + "GNU GENERAL PUBLIC LICENSE\n" + " " * 23 + "Version 3,")
     )
+
+
+def test_the_cpp_checks_find_each_fault(tmp_path: Path) -> None:
+    """The checkers on texts and a tree written here: a clean file passes,
+    each fault is found and named with its line."""
+    body = "\n".join([*BANNER, BANNER_NEXT[1], "", "int main() {}", ""])
+    assert has_banner(body) and not line_problems(body, "ok.C")
+    assert has_banner("\n".join([*BANNER, BANNER_NEXT[0], "Description"]))
+    assert not line_problems(body + "x" * MAX_COLUMNS + "\n", "ok.C")
+    too_long = body + "x" * (MAX_COLUMNS + 1) + "\n"
+    assert line_problems(too_long, "bad.C") == ["bad.C:8: 81 columns"]
+    assert line_problems(body + "\tint i;\n", "bad.C") == ["bad.C:8: tab"]
+    for end in (" ", "\r"):
+        assert line_problems(body + "int i;" + end + "\n", "bad.H") == [
+            "bad.H:8: trailing white space"
+        ]
+    # banners: missing, shifted down, any of its lines changed, not closed
+    assert not has_banner("int main() {}\n")
+    assert not has_banner("\n" + body)
+    changes = (
+        ("*\\", "*/"),
+        ("two-fluid", "two fluid"),
+        ("2026", "2025"),
+        ("GPL-3.0-or-later", "GPL-2.0-only"),
+    )
+    for k, (old, new) in enumerate(changes):
+        changed = [*BANNER]
+        changed[k] = changed[k].replace(old, new)
+        assert changed[k] != BANNER[k]
+        assert not has_banner("\n".join([*changed, BANNER_NEXT[1], ""])), k
+    assert not has_banner("\n".join([*BANNER, "", "int main() {}"]))
+    assert not has_banner("\n".join(BANNER))
+    # the walk: sources under the checked directories, not build products
+    for name in ("src/lib/bad.C", "tests/apps/Test-x/x.H", "bench/b/b.cpp"):
+        (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / name).write_text("int main() {}\t \n")
+    for name in ("src/lib/lnInclude/bad.C", "src/lib/Make/linux64/x.C", "doc/x.C"):
+        (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / name).write_text("")
+    found = [str(p.relative_to(tmp_path)) for p in cpp_files(tmp_path)]
+    assert sorted(found) == [
+        "bench/b/b.cpp",
+        "src/lib/bad.C",
+        "tests/apps/Test-x/x.H",
+    ]
+    text = (tmp_path / "src/lib/bad.C").read_text()
+    assert not has_banner(text)
+    assert line_problems(text, "bad.C") == [
+        "bad.C:1: tab",
+        "bad.C:1: trailing white space",
+    ]
 
 
 def derived_sources() -> dict[str, str]:
