@@ -13,7 +13,7 @@ Description
     Usage: Bench-lambertW reference.dat [nEvaluations]
 
     reference.dat holds the mpmath values (columns x W(x) W(x)/x, '#'
-    comments), e.g. tests/lambertW/reference.dat.  For each method
+    comments), e.g. tests/fixtures/lambertW/reference.dat.  For each method
     (winitzki, exact) prints one line
 
         method <name> evalsPerCpuSecond <W> evalsPerWallSecond <W>

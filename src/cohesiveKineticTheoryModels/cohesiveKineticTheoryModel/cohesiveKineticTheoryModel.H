@@ -60,7 +60,7 @@ Description
     of the cost of cohesion.  The momentum equation uses the full nut.
 
     With cohesionModel none, or Gu at N_Bo = 0, every field is bit for bit
-    that of the stock kineticTheory model (tests/test_exactReduction.py).
+    that of the stock kineticTheory model (tests/cpp/test_exactReduction.py).
 
     Diagnostic fields (named <field>.<phase>, updated every time step, kept
     in the registry for function objects, written at write times when

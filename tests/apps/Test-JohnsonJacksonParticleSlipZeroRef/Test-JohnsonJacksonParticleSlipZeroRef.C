@@ -13,7 +13,7 @@ Description
     the same size with 1e300 so that an uninitialised wall reference
     velocity shows, and prints one line per constructor
         ref <constructor> <max |refValue|>
-    for tests/test_kineticTheoryBoundaryConditions.py.
+    for tests/cpp/test_kineticTheoryBoundaryConditions.py.
 
 \*---------------------------------------------------------------------------*/
 

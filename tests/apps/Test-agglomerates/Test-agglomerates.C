@@ -8,7 +8,7 @@ Application
 
 Description
     A stand-in solver for the in-run tests of the function objects
-    (tests/test_agglomerates.py): it advances the time of a case and, at
+    (tests/cpp/test_agglomerates.py): it advances the time of a case and, at
     each new time, reads the fields named by -fields from that time's
     directory (written beforehand by the test) into registered fields, then
     writes the case, so that the controlDict's function objects execute and

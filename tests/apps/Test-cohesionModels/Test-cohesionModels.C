@@ -22,13 +22,13 @@ Description
     and prints, one line per cell starting with 'row', 17 significant digits:
         alpha Theta gammaDot sigmaC tauY WbyX muCoh pTensile pForceChain
         pCoh pPrime dissipationCoeff
-    so that tests/test_cohesionModels.py can check every closure against
+    so that tests/cpp/test_cohesionModels.py can check every closure against
     hand-computed values and the derivative against finite differences.
     A bad model dictionary ends in the model's own FatalIOError.
 
     The same source builds on OpenFOAM-12 (src/compat; Make/options picks
     the libraries by WM_PROJECT_VERSION), so that both platforms' closures
-    can be compared row by row (tests/test_openfoam12_port.py).
+    can be compared row by row (tests/cpp/test_openfoam12_port.py).
 
 \*---------------------------------------------------------------------------*/
 

@@ -9,7 +9,7 @@ Application
 Description
     Reads the dictionary file given as the argument through src/compat
     (cohesiveFoamCompat.H) and prints one "key value" line per call, so that
-    tests/test_compat.py checks that both platforms (v1912 and OpenFOAM-12)
+    tests/cpp/test_compat.py checks that both platforms (v1912 and OpenFOAM-12)
     give the same answers:
         a, b       compat::getOrDefault<scalar> (present, absent: 7)
         n          compat::get<label>

@@ -17,7 +17,7 @@ Description
     and prints, for every internal face, one line
         row <face> <limiter of each scheme> <face value of each scheme>
     with 17 significant digits, so that
-    tests/test_interpolationSchemes.py can compare the consistent schemes
+    tests/cpp/test_interpolationSchemes.py can compare the consistent schemes
     with OpenFOAM's on flat and non-flat fields.
 
 \*---------------------------------------------------------------------------*/

@@ -11,7 +11,7 @@ Description
     per line, '#' comments skipped) and prints, per line,
         x  exact(x)  winitzki(x)  WbyX_exact(x)  WbyX_winitzki(x)  dWdx(x)
     in 17 significant digits, together with the field (volScalarField-free)
-    path of WbyX, so that tests/test_lambertW.py compares both with the
+    path of WbyX, so that tests/cpp/test_lambertW.py compares both with the
     stored high-precision reference.  "inf", "nan" and "0" are accepted.
 
 \*---------------------------------------------------------------------------*/

@@ -8,7 +8,8 @@ Class
 
 Description
     No cohesion: cohesiveKineticTheory then performs exactly the operations
-    of the stock kineticTheory model (tests/test_exactReduction.py checks it).
+    of the stock kineticTheory model (tests/cpp/test_exactReduction.py
+    checks it).
 
 SourceFiles
     noneCohesion.C
