@@ -241,6 +241,7 @@ Foam::RASModels::cohesiveKineticTheoryModel::cohesiveKineticTheoryModel
     ),
     sigmaC_(phaseField("sigmaC", dimPressure)),
     thetaSourceApplied_(false),
+    phasePressureDiffusivity_(false),
 
     tauYield_(phaseField("tauYield", dimPressure)),
     pTensile_(phaseField("pTensile", dimPressure)),
@@ -455,6 +456,14 @@ Foam::RASModels::cohesiveKineticTheoryModel::pPrimef() const
     }
 
     tpPrimef.ref() += fvc::interpolate(pPrimeCoh);
+
+    if (phasePressureDiffusivity_)
+    {
+        // The implicit operator's part; the tensile rest stays explicit in
+        // the phase-pressure flux (where pPrimef >= 0 this is the identity)
+        tpPrimef.ref().max(dimensionedScalar(tpPrimef().dimensions(), 0));
+    }
+
     return tpPrimef;
 }
 

@@ -41,7 +41,9 @@ Description
       acts does friction come before cohesion (v1912: the reverse).
     - pPrimef(): the stock value plus the interpolate of the cohesive part
       (same scheme name, zero on non-coupled patches); round-off from
-      interpolating the sum.
+      interpolating the sum.  Its non-negative part while the solver
+      module cohesiveMultiphaseEuler solves the phase fractions
+      (setPhasePressureDiffusivity; the tension-stable phase pressure).
     - the Theta terms: the stock equation calls fvModels.source(alpha, rho,
       Theta) before it is relaxed and solved, so they are added by the
       fvModel cohesiveKineticTheorySource (constant/fvModels), which asks
@@ -137,6 +139,10 @@ class cohesiveKineticTheoryModel
 
         //- Was the Theta source applied in this correct()?
         mutable bool thetaSourceApplied_;
+
+        //- Is pPrimef() the diffusivity of the implicit phase-pressure
+        //  operator (its non-negative part) rather than the force's?
+        mutable bool phasePressureDiffusivity_;
 
         // Diagnostics
 
@@ -240,8 +246,21 @@ public:
         //- nut() on a patch
         virtual tmp<scalarField> nut(const label patchi) const;
 
-        //- Face d p_s/d eps_s including the cohesive part
+        //- Face d p_s/d eps_s including the cohesive part; while
+        //  setPhasePressureDiffusivity(true), its non-negative part
         virtual tmp<surfaceScalarField> pPrimef() const;
+
+        //- Make pPrimef() the diffusivity of the implicit phase-pressure
+        //  operator, max(pPrimef, 0) (on), or the phase-pressure force's
+        //  full value (off, the default).  multiphaseEuler takes both from
+        //  the one pPrimef(): the solver module cohesiveMultiphaseEuler
+        //  switches it on around its phase-fraction solve (the only use of
+        //  the diffusivity), so that tension stays explicit in the flux
+        //  and the implicit operator diagonally dominant.
+        void setPhasePressureDiffusivity(const bool on) const
+        {
+            phasePressureDiffusivity_ = on;
+        }
 
         //- The stock correct(), then the cohesive viscosity and diagnostics
         virtual void correct();
