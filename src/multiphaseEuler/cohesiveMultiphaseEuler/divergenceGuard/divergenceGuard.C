@@ -71,9 +71,11 @@ Foam::label Foam::divergenceGuard::firstNonFinite(const Field<Type>& f)
 template<class FieldType>
 void Foam::divergenceGuard::copyWritten(PtrList<regIOobject>& copies) const
 {
+    // Not strict: the phase fractions are phaseModels, derived from
+    // volScalarField
     const HashTable<const FieldType*> fields
     (
-        mesh_.lookupClass<FieldType>(true)
+        mesh_.lookupClass<FieldType>()
     );
 
     for (const word& name : fields.sortedToc())
@@ -181,11 +183,18 @@ Foam::string Foam::divergenceGuard::writeLastGood()
             false
         )
     );
-    timeDict.add("beginTime", runTime.timeToUserTime(runTime.beginTime().value()));
+    timeDict.add
+    (
+        "beginTime", runTime.timeToUserTime(runTime.beginTime().value())
+    );
     timeDict.add
     (
         "value",
-        runTime.timeName(runTime.timeToUserTime(lastGoodValue_), 17)
+        // Time's maxPrecision_ (protected): the digits of a normal write
+        runTime.timeName
+        (
+            runTime.timeToUserTime(lastGoodValue_), 3 - log10(small)
+        )
     );
     timeDict.add("name", string(runTime.name()));
     timeDict.add("index", lastGoodIndex_);
@@ -276,7 +285,12 @@ void Foam::divergenceGuard::checkPhaseFractions()
         const label celli = firstNonFinite(phase.primitiveField());
         if (returnReduce(celli >= 0, orOp<bool>()))
         {
-            fail(phase.volScalarField::name(), celli, "is not finite (NaN or Inf)");
+            fail
+            (
+                phase.volScalarField::name(),
+                celli,
+                "is not finite (NaN or Inf)"
+            );
         }
     }
 
