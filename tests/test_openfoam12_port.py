@@ -8,7 +8,13 @@ built by src/multiphaseEuler/Allwmake in OpenFOAM-12's environment.
   OpenFOAM-12's stock kineticTheory bit for bit (its fluidisedBed
   tutorial, a few time steps);
 - with Gu it runs, changes the bed, writes the diagnostics, and a run
-  without the Theta source (constant/fvModels) is a fatal error.
+  without the Theta source (constant/fvModels) is a fatal error;
+- the solver module cohesiveMultiphaseEuler (libcohesiveMultiphaseEuler):
+  selected by foamRun -solver, it runs the tutorial with the implicit phase
+  pressure serially and on 2 ranks (agreeing to a stated tolerance), its
+  maxTensionCo limits the time step, its divergence guard writes the last
+  good time step complete and exits non-zero, and with cohesionModel none
+  it is stock multiphaseEuler + kineticTheory bit for bit.
 
 Skipped, with one line saying how to build it, when the OpenFOAM-12
 platform is not built.  Nothing here runs on v1912 beyond one build of
@@ -23,8 +29,10 @@ import shutil
 from collections.abc import Sequence
 from pathlib import Path
 
+import numpy as np
 import pytest
 import test_cohesionModels as tcm
+from foamlib import FoamFile
 
 from conftest import TOP, Runner, of12, of12_has
 
@@ -215,9 +223,10 @@ def cohesive_case(dst: Path, lib: Path, model: str, fv_model: bool = True) -> Pa
     return case
 
 
-def run(case: Path, check: bool = True) -> str:
+def run(case: Path, check: bool = True, solver: str | None = None) -> str:
     for app in ("blockMesh", "setFields", "foamRun"):
-        proc = of12(app, cwd=case, timeout=3600)
+        args = [app, "-solver", solver] if app == "foamRun" and solver else [app]
+        proc = of12(*args, cwd=case, timeout=3600)
         (case / f"log.{app}").write_text(proc.stdout + proc.stderr)
         if proc.returncode != 0:
             assert not check, f"{app} failed in {case}:\n{proc.stdout[-3000:]}"
@@ -243,6 +252,40 @@ def test_none_equals_stock_bit_for_bit(
     assert "Theta.particles" in fields and "U.particles" in fields
     assert sorted(p.name for p in last.iterdir() if p.is_file()) == fields
     match, mismatch, errors = filecmp.cmpfiles(stock_run, last, fields, shallow=False)
+    assert not mismatch and not errors, (mismatch, errors)
+
+
+def test_module_none_equals_stock_bit_for_bit(
+    of12_lib: Path, stock_run: Path, tmp_path: Path
+) -> None:
+    """cohesiveMultiphaseEuler with cohesionModel none against stock
+    multiphaseEuler + kineticTheory (fluidisedBed, implicitPhasePressure
+    yes, 10 steps): every written file byte for byte, uniform/time too."""
+    case = cohesive_case(tmp_path / "module", of12_lib, "none")
+    env = f'LD_LIBRARY_PATH="{of12_lib.parent}:$LD_LIBRARY_PATH"'
+    for app in ("blockMesh", "setFields"):
+        assert of12(app, cwd=case).returncode == 0, app
+    proc = of12(
+        "bash",
+        "-c",
+        f"{env} exec foamRun -solver cohesiveMultiphaseEuler",
+        cwd=case,
+        timeout=3600,
+    )
+    (case / "log.foamRun").write_text(proc.stdout + proc.stderr)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    assert "implicitPhasePressure yes" in (case / "system/fvSolution").read_text()
+    assert "Tension Courant Number" not in proc.stdout  # adjustTimeStep no
+    last = case / stock_run.name
+    files = sorted(
+        str(p.relative_to(stock_run)) for p in stock_run.rglob("*") if p.is_file()
+    )
+    assert "uniform/time" in files and "alpha.particles" in files
+    assert (
+        sorted(str(p.relative_to(last)) for p in last.rglob("*") if p.is_file())
+        == files
+    )
+    match, mismatch, errors = filecmp.cmpfiles(stock_run, last, files, shallow=False)
     assert not mismatch and not errors, (mismatch, errors)
 
 
@@ -281,10 +324,10 @@ def test_gu_without_the_theta_source_is_fatal(of12_lib: Path, tmp_path: Path) ->
 # -- the tutorial ------------------------------------------------------------
 
 
-def test_tutorial_runs_a_few_steps(of12_lib: Path, tmp_path: Path) -> None:
-    """liBed2D-openfoam-12 with Gu (N_Bo 960), serially, 0.5 ms: the end
-    time is written and the diagnostics show tension.  The copy keeps the
-    checkout's layout (the Allrun finds the library in ../../../platforms)."""
+def tutorial(tmp_path: Path, **controls: str) -> Path:
+    """A copy of liBed2D-openfoam-12 in the checkout's layout (its Allrun
+    finds the libraries in ../../../platforms), with controls set in its
+    system/controlDict."""
     top = tmp_path / "checkout"
     shutil.copytree(
         TOP / "tutorials/cohesiveFluidisedBed",
@@ -295,12 +338,177 @@ def test_tutorial_runs_a_few_steps(of12_lib: Path, tmp_path: Path) -> None:
     )
     (top / "platforms").symlink_to(TOP / "platforms")
     case = top / "tutorials/cohesiveFluidisedBed/liBed2D-openfoam-12"
-    proc = of12("./Allrun", "-endTime", "0.0005", cwd=case, timeout=3600)
-    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
-    log = (case / "log.foamRun").read_text()
+    control = case / "system/controlDict"
+    text = control.read_text()
+    for key, value in controls.items():
+        text, n = re.subn(rf"^{key}\s+[^;]*;", f"{key} {value};", text, flags=re.M)
+        if n == 0:  # before the runOptions, which may override it
+            text = text.replace(
+                "#includeIfPresent", f"{key} {value};\n#includeIfPresent"
+            )
+    control.write_text(text)
+    return case
+
+
+def allrun(case: Path, *options: str, check: bool = True) -> str:
+    proc = of12("./Allrun", *options, cwd=case, timeout=3600)
+    if check:
+        assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    return (case / "log.foamRun").read_text() if (case / "log.foamRun").exists() else ""
+
+
+def test_tutorial_runs_a_few_steps(of12_lib: Path, tmp_path: Path) -> None:
+    """liBed2D-openfoam-12 with Gu (N_Bo 960) on cohesiveMultiphaseEuler
+    with implicitPhasePressure yes, serially, 0.5 ms: the end time is
+    written and the diagnostics show tension."""
+    case = tutorial(tmp_path)
+    log = allrun(case, "-endTime", "0.0005")
     assert "Selecting cohesionModel Gu" in log and log.rstrip().endswith("End")
+    assert "tension-stable phase pressure of phase particles" in log
+    assert re.search(
+        r"implicitPhasePressure\s+yes;", (case / "system/fvSolution").read_text()
+    )
     p_tensile = internal_values(case / "0.0005/pTensile.particles")
     assert min(p_tensile) < 0
+
+
+def field(case: Path, time: str, name: str) -> np.ndarray:
+    return np.asarray(FoamFile(case / time / name)["internalField"], dtype=float)
+
+
+def rel_diff(a: np.ndarray, b: np.ndarray) -> float:
+    return float(np.max(np.abs(a - b)) / max(np.max(np.abs(a)), 1e-300))
+
+
+# Serial against 2 ranks after PARALLEL_STEPS fixed steps of 1e-5 s: the
+# largest difference relative to the field's largest value.  alpha, p and
+# the gas velocity agree to round-off of the linear solvers; the particle
+# velocity and the granular temperature do not, and no more than the stock
+# module's: OpenFOAM-12's TVD limiters differ across a processor face where
+# the field is flat (on v1912 the project's consistent schemes remove that;
+# not ported).  Measured on this case (implicitPhasePressure no, 10 steps):
+# stock multiphaseEuler 6.1e-10 (alpha), 1.5e-10 (p), 6.4e-7 (U.air),
+# 2.2e-3 (U.particles), 5.6e-2 (Theta); cohesiveMultiphaseEuler 5.5e-10,
+# 8.5e-11, 1.5e-7, 2.1e-3, 4.9e-2; with implicitPhasePressure yes (this
+# test) 1.7e-10, 6.4e-11, 1.1e-7, 1.2e-3, 4.2e-2.
+PARALLEL_STEPS = 10
+PARALLEL_TOLERANCE = {
+    "alpha.particles": 1e-8,
+    "p": 1e-9,
+    "p_rgh": 1e-9,
+    "U.air": 1e-5,
+    "U.particles": 5e-3,
+    "Theta.particles": 1e-1,
+}
+
+
+def test_module_serial_equals_parallel(of12_lib: Path, tmp_path: Path) -> None:
+    end = f"{PARALLEL_STEPS * 1e-5:g}"
+    cases = {}
+    for n in ("1", "2"):
+        case = tutorial(
+            tmp_path / f"np{n}", adjustTimeStep="no", deltaT="1e-5", writePrecision="15"
+        )
+        log = allrun(case, "-endTime", end, "-writeInterval", end, "-np", n)
+        assert log.count("\nTime = ") == PARALLEL_STEPS and "\nEnd\n" in log
+        cases[n] = case
+    assert (cases["2"] / "processor1").is_dir()
+    diffs = {
+        name: rel_diff(field(cases["1"], end, name), field(cases["2"], end, name))
+        for name in PARALLEL_TOLERANCE
+    }
+    print("serial vs 2 ranks:", diffs)
+    for name, tolerance in PARALLEL_TOLERANCE.items():
+        assert diffs[name] <= tolerance, (name, diffs)
+    # the comparison compares a bed under tension
+    assert min(internal_values(cases["1"] / end / "pTensile.particles")) < 0
+
+
+def test_max_tension_co_limits_the_step(of12_lib: Path, tmp_path: Path) -> None:
+    """maxTensionCo 1e-3 (the default 0.5 never limits this bed in 0.3 ms):
+    the log names it as the limiter, and once it limits, the tension
+    Courant number stays near its bound."""
+    case = tutorial(tmp_path, maxTensionCo="1e-3")
+    log = allrun(case, "-endTime", "0.0003")
+    limits = re.findall(r"^deltaT limited by (\w+)$", log, flags=re.M)
+    assert "maxTensionCo" in limits, sorted(set(limits))
+    co = [
+        float(v)
+        for v in re.findall(r"^Tension Courant Number max: (\S+)", log, flags=re.M)
+    ]
+    first = limits.index("maxTensionCo")
+    assert max(co[first + 1 :]) <= 1e-3 * 1.25, co[first:]
+    assert max(co) > 0
+
+
+def test_max_tension_co_out_of_range_is_fatal(of12_lib: Path, tmp_path: Path) -> None:
+    case = tutorial(tmp_path, maxTensionCo="0")
+    proc = of12("./Allrun", "-endTime", "1e-4", cwd=case, timeout=600)
+    assert proc.returncode != 0
+    log = (case / "log.foamRun").read_text()
+    assert "Entry 'maxTensionCo' = 0 in" in log and "system/controlDict" in log
+    assert "is out of range" in log and "printStack" not in log
+    assert not list(case.glob("1e-*"))
+
+
+def test_divergence_guard_writes_the_last_good_time(
+    of12_lib: Path, tmp_path: Path
+) -> None:
+    """A fixed step of 5e-4 s (50 times what the bed takes): alpha.particles
+    leaves [0, alphaMax + 1e-2] after a few steps.  The run exits non-zero
+    naming the field, after writing the previous step; that time holds the
+    files of a normal write of it byte for byte, the broken step is not
+    written, and the run restarts from it."""
+    dt = 5e-4
+    controls = {"adjustTimeStep": "no", "deltaT": f"{dt:g}"}
+    case = tutorial(tmp_path / "diverge", **controls)
+    allrun(case, "-endTime", "0.05", "-writeInterval", "0.01", check=False)
+    log = (case / "log.foamRun").read_text()
+    assert "Divergence: alpha.particles" in log, log[-3000:]
+    assert "divergenceGuard: field alpha.particles" in log and " in cell " in log
+    assert "is written (complete" in log
+    last = log.split("writing the last good time step ")[1].split()[0]
+    steps = round(float(last) / dt)
+    assert steps >= 2
+    assert not (case / f"{float(last) + dt:g}").exists()
+    times = sorted(d.name for d in case.iterdir() if re.fullmatch(r"[\d.e+-]+", d.name))
+    assert times == ["0", last]
+
+    reference = tutorial(tmp_path / "reference", **controls)
+    allrun(reference, "-endTime", last, "-writeInterval", last)
+    expected = written_files(reference / last)
+    assert "uniform/time" in expected and "alpha.particles" in expected
+    assert written_files(case / last) == expected
+    match, mismatch, errors = filecmp.cmpfiles(
+        reference / last, case / last, sorted(expected), shallow=False
+    )
+    assert not mismatch and not errors, (mismatch, errors)
+
+    # latestTime is that time, and the run continues from it (smaller step)
+    control = case / "system/controlDict"
+    text = control.read_text().replace(
+        "startFrom       startTime;", "startFrom latestTime;"
+    )
+    text = re.sub(r"^deltaT .*;", "deltaT 1e-5;", text, flags=re.M)
+    control.write_text(text)
+    (case / "system/runOptions").write_text(
+        (case / "system/runOptions").read_text()
+        + f"endTime {float(last) + 1e-5:.12g}; writeInterval 1e-5;\n"
+    )
+    proc = of12(
+        "bash",
+        "-c",
+        f'LD_LIBRARY_PATH="{of12_lib.parent}:$LD_LIBRARY_PATH" exec foamRun',
+        cwd=case,
+        timeout=600,
+    )
+    assert proc.returncode == 0, proc.stdout[-3000:]
+    assert proc.stdout.count("\nTime = ") == 1
+    assert (case / f"{float(last) + 1e-5:.12g}" / "alpha.particles").is_file()
+
+
+def written_files(time_dir: Path) -> set[str]:
+    return {str(p.relative_to(time_dir)) for p in time_dir.rglob("*") if p.is_file()}
 
 
 def test_tutorial_refuses_the_v1912_environment(foam: Runner) -> None:
