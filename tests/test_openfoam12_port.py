@@ -168,32 +168,43 @@ def test_openfoam12_gu_input_check(of12_foam: Runner, tmp_path: Path) -> None:
 # -- cohesiveKineticTheory in foamRun -solver multiphaseEuler ---------------
 
 
-def stock_case(dst: Path) -> Path:
+def stock_case(dst: Path, adjust: bool = False) -> Path:
     """OpenFOAM-12's fluidisedBed tutorial, STEPS fixed time steps, the last
-    one written."""
+    one written; adjust: its adjustable time step (maxCo 2, growth from
+    2e-4 s) to the write time 2 ms instead."""
     tree = of12("bash", "-c", 'echo "$WM_PROJECT_DIR"').stdout.strip()
     shutil.copytree(Path(tree) / "tutorials/multiphaseEuler/fluidisedBed", dst)
     for phase in ("air", "particles"):
         shutil.copy(dst / f"0/alpha.{phase}.orig", dst / f"0/alpha.{phase}")
     control = dst / "system/controlDict"
     text = control.read_text()
-    for key, value in (
-        ("endTime", f"{STEPS * 2e-4:g}"),
-        ("deltaT", "2e-4"),
-        ("writeControl", "timeStep"),
-        ("writeInterval", str(STEPS)),
-        ("adjustTimeStep", "no"),
-        ("writeFormat", "ascii"),
-    ):
+    controls = (
+        (
+            ("endTime", "2e-3"),
+            ("writeControl", "adjustableRunTime"),
+            ("writeInterval", "2e-3"),
+            ("adjustTimeStep", "yes"),
+        )
+        if adjust
+        else (
+            ("endTime", f"{STEPS * 2e-4:g}"),
+            ("writeControl", "timeStep"),
+            ("writeInterval", str(STEPS)),
+            ("adjustTimeStep", "no"),
+        )
+    )
+    for key, value in (*controls, ("deltaT", "2e-4"), ("writeFormat", "ascii")):
         text, n = re.subn(rf"^{key}\s+.*;", f"{key} {value};", text, flags=re.M)
         assert n == 1, key
     control.write_text(text)
     return dst
 
 
-def cohesive_case(dst: Path, lib: Path, model: str, fv_model: bool = True) -> Path:
+def cohesive_case(
+    dst: Path, lib: Path, model: str, fv_model: bool = True, adjust: bool = False
+) -> Path:
     """The stock case with cohesiveKineticTheory and cohesionModel model."""
-    case = stock_case(dst)
+    case = stock_case(dst, adjust)
     control = case / "system/controlDict"
     control.write_text(control.read_text() + f'\nlibs ("{lib}");\n')
     mt = case / "constant/momentumTransport.particles"
@@ -255,13 +266,30 @@ def test_none_equals_stock_bit_for_bit(
     assert not mismatch and not errors, (mismatch, errors)
 
 
+@pytest.fixture(scope="module")
+def stock_run_adjusted(
+    of12_lib: Path, tmp_path_factory: pytest.TempPathFactory
+) -> Path:
+    case = stock_case(tmp_path_factory.mktemp("of12adjusted") / "stock", adjust=True)
+    run(case)
+    return case / "0.002"
+
+
+@pytest.mark.parametrize("adjust", [False, True], ids=["fixed", "adjustable"])
 def test_module_none_equals_stock_bit_for_bit(
-    of12_lib: Path, stock_run: Path, tmp_path: Path
+    of12_lib: Path,
+    stock_run: Path,
+    stock_run_adjusted: Path,
+    tmp_path: Path,
+    adjust: bool,
 ) -> None:
     """cohesiveMultiphaseEuler with cohesionModel none against stock
     multiphaseEuler + kineticTheory (fluidisedBed, implicitPhasePressure
-    yes, 10 steps): every written file byte for byte, uniform/time too."""
-    case = cohesive_case(tmp_path / "module", of12_lib, "none")
+    yes; 10 fixed steps, or the adjustable step to 2 ms): every written
+    file byte for byte, uniform/time too."""
+    if adjust:
+        stock_run = stock_run_adjusted
+    case = cohesive_case(tmp_path / "module", of12_lib, "none", adjust=adjust)
     env = f'LD_LIBRARY_PATH="{of12_lib.parent}:$LD_LIBRARY_PATH"'
     for app in ("blockMesh", "setFields"):
         assert of12(app, cwd=case).returncode == 0, app
@@ -275,7 +303,11 @@ def test_module_none_equals_stock_bit_for_bit(
     (case / "log.foamRun").write_text(proc.stdout + proc.stderr)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     assert "implicitPhasePressure yes" in (case / "system/fvSolution").read_text()
-    assert "Tension Courant Number" not in proc.stdout  # adjustTimeStep no
+    if adjust:  # the module's maxDeltaT() ran, found no tension
+        assert "Tension Courant Number max: 0  min(pPrimef): 0" in proc.stdout
+        assert "deltaT limited by" in proc.stdout
+    else:  # adjustTimeStep no: not asked for a step
+        assert "Tension Courant Number" not in proc.stdout
     last = case / stock_run.name
     files = sorted(
         str(p.relative_to(stock_run)) for p in stock_run.rglob("*") if p.is_file()
@@ -390,15 +422,16 @@ def rel_diff(a: np.ndarray, b: np.ndarray) -> float:
 # stock multiphaseEuler 6.1e-10 (alpha), 1.5e-10 (p), 6.4e-7 (U.air),
 # 2.2e-3 (U.particles), 5.6e-2 (Theta); cohesiveMultiphaseEuler 5.5e-10,
 # 8.5e-11, 1.5e-7, 2.1e-3, 4.9e-2; with implicitPhasePressure yes (this
-# test) 1.7e-10, 6.4e-11, 1.1e-7, 1.2e-3, 4.2e-2.
+# test) 1.7e-10 to 3.1e-9, 6.4e-11 to 1.3e-10, 1.1e-7 to 4.8e-7, 1.2e-3,
+# 4.2e-2 to 6.3e-2 (two runs: the parallel run is not bit-reproducible).
 PARALLEL_STEPS = 10
 PARALLEL_TOLERANCE = {
-    "alpha.particles": 1e-8,
+    "alpha.particles": 1e-7,
     "p": 1e-9,
     "p_rgh": 1e-9,
     "U.air": 1e-5,
-    "U.particles": 5e-3,
-    "Theta.particles": 1e-1,
+    "U.particles": 1e-2,
+    "Theta.particles": 2e-1,
 }
 
 
