@@ -474,14 +474,35 @@ def test_max_tension_co_limits_the_step(of12_lib: Path, tmp_path: Path) -> None:
     assert max(co) > 0
 
 
-def test_max_tension_co_out_of_range_is_fatal(of12_lib: Path, tmp_path: Path) -> None:
-    case = tutorial(tmp_path, maxTensionCo="0")
+@pytest.mark.parametrize(
+    ("entry", "message"),
+    [
+        ("maxTensionCo 0;", "Entry 'maxTensionCo' = 0 in"),
+        ("maxAlphaCo 0.1;", "Entry 'maxAlphaCo' in"),
+        (
+            "divergenceGuard { alphaTol 1e-2; }",
+            "Unknown entry 'alphaTol' (did you mean 'alphaTolerance'?)",
+        ),
+        ("divergenceGuard { maxNonConverged 0; }", "Entry 'maxNonConverged' = 0"),
+    ],
+    ids=["maxTensionCo", "maxAlphaCo", "guard-typo", "guard-range"],
+)
+def test_module_input_errors_are_fatal(
+    of12_lib: Path, tmp_path: Path, entry: str, message: str
+) -> None:
+    """A bad control is a fatal error naming the entry and
+    system/controlDict, before the first step, without a stack trace."""
+    case = tutorial(tmp_path)
+    control = case / "system/controlDict"
+    control.write_text(
+        control.read_text().replace("#includeIfPresent", f"{entry}\n#includeIfPresent")
+    )
     proc = of12("./Allrun", "-endTime", "1e-4", cwd=case, timeout=600)
     assert proc.returncode != 0
     log = (case / "log.foamRun").read_text()
-    assert "Entry 'maxTensionCo' = 0 in" in log and "system/controlDict" in log
-    assert "is out of range" in log and "printStack" not in log
-    assert not list(case.glob("1e-*"))
+    assert message in log, log[-2000:]
+    assert "system/controlDict" in log and "printStack" not in log
+    assert "\nTime = " not in log
 
 
 def test_divergence_guard_writes_the_last_good_time(
