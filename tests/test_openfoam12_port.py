@@ -480,8 +480,8 @@ def test_max_tension_co_limits_the_step(of12_lib: Path, tmp_path: Path) -> None:
         ("maxTensionCo 0;", "Entry 'maxTensionCo' = 0 in"),
         ("maxAlphaCo 0.1;", "Entry 'maxAlphaCo' in"),
         (
-            "divergenceGuard { alphaTol 1e-2; }",
-            "Unknown entry 'alphaTol' (did you mean 'alphaTolerance'?)",
+            "divergenceGuard { alphaTolerence 1e-2; }",
+            "Unknown entry 'alphaTolerence' (did you mean 'alphaTolerance'?)",
         ),
         ("divergenceGuard { maxNonConverged 0; }", "Entry 'maxNonConverged' = 0"),
     ],
