@@ -561,6 +561,27 @@ def test_divergence_guard_writes_the_last_good_time(
     assert (case / f"{float(last) + 1e-5:.12g}" / "alpha.particles").is_file()
 
 
+def test_divergence_guard_on_two_ranks(of12_lib: Path, tmp_path: Path) -> None:
+    """The forced divergence on 2 ranks: every rank writes its part of the
+    last good time step, whole, before the fatal exit aborts the others
+    (before: rank 0's phi was cut off mid-write and reconstructPar failed
+    on it), and reconstructPar makes the time from them."""
+    dt = 5e-4
+    case = tutorial(tmp_path, adjustTimeStep="no", deltaT=f"{dt:g}")
+    allrun(case, "-endTime", "0.05", "-writeInterval", "0.01", "-np", "2", check=False)
+    log = (case / "log.foamRun").read_text()
+    assert "Divergence: " in log and "is written (complete" in log, log[-3000:]
+    last = log.split("writing the last good time step ")[1].split()[0]
+    assert float(last) >= dt
+    parts = [written_files(case / f"processor{i}" / last) for i in (0, 1)]
+    assert parts[0] == parts[1] and "alpha.particles" in parts[0]
+    proc = of12("reconstructPar", "-latestTime", cwd=case, timeout=600)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    assert written_files(case / last) == parts[0]
+    for name in ("alpha.particles", "p_rgh", "U.particles", "Theta.particles"):
+        assert np.all(np.isfinite(field(case, last, name))), name
+
+
 def written_files(time_dir: Path) -> set[str]:
     return {str(p.relative_to(time_dir)) for p in time_dir.rglob("*") if p.is_file()}
 

@@ -234,6 +234,11 @@ void Foam::divergenceGuard::fail
 
     const string lastGood(writeLastGood());
 
+    // Every rank has reached here (the checks reduce over all of them):
+    // wait until each has written its part of the last good time, since
+    // the first fatal exit aborts the other ranks (MPI_Abort), mid-write
+    returnReduce(true, andOp<bool>());
+
     FatalErrorInFunction
         << "Divergence: " << field << ' ' << what.c_str() << " at time " << t
         << "; " << lastGood.c_str()
