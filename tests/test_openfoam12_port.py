@@ -508,7 +508,7 @@ def test_module_input_errors_are_fatal(
 def test_divergence_guard_writes_the_last_good_time(
     of12_lib: Path, tmp_path: Path
 ) -> None:
-    """A fixed step of 5e-4 s (50 times what the bed takes): alpha.particles
+    """A fixed step of 5e-4 s (12 to 50 times what the bed takes): alpha.particles
     leaves [0, alphaMax + 1e-2] after a few steps.  The run exits non-zero
     naming the field, after writing the previous step; that time holds the
     files of a normal write of it byte for byte, the broken step is not
