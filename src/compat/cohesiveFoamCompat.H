@@ -29,6 +29,7 @@ Description
         lower(s)                        (the same code on both)
         vSmall                          VSMALL = 1e-300 / VSMALL = DBL_MIN
                                         (2.2e-308): v1912's value on both
+        lastSolveConverged(mesh, f)     solverPerformanceDict / Residuals
 
     Which API: ESI's wmake rules define OPENFOAM=<version> (1912 here); the
     Foundation defines no version macro, so its absence selects OpenFOAM-12.
@@ -59,11 +60,13 @@ SourceFiles
 
 #if defined(OPENFOAM)
     #define COHESIVEFOAM_ESI OPENFOAM
+    #include "data.H"
     #include "Enum.H"
     #include "FlatOutput.H"
     #include "wordRes.H"
 #else
     #define COHESIVEFOAM_FOUNDATION 1
+    #include "Residuals.H"
     #include "wordList.H"
     #include "wordReList.H"
     #include "wordReListMatcher.H"
@@ -260,6 +263,34 @@ inline word timeName(const Time& runTime)
     return runTime.name();
     #endif
 }
+
+
+//- Did the last solve of the field fieldName in this time step converge?
+//  True when the field has not been solved in it (v1912: the mesh's
+//  solverPerformanceDict; OpenFOAM-12: its Residuals)
+#ifdef COHESIVEFOAM_ESI
+inline bool lastSolveConverged(const data& mesh, const word& fieldName)
+{
+    const dictionary& perf = mesh.solverPerformanceDict();
+    if (!perf.found(fieldName))
+    {
+        return true;
+    }
+    const List<SolverPerformance<scalar>> sp(perf.lookup(fieldName));
+    return sp.empty() || sp.last().converged();
+}
+#else
+inline bool lastSolveConverged(const polyMesh& mesh, const word& fieldName)
+{
+    if (!Residuals<scalar>::found(mesh, fieldName))
+    {
+        return true;
+    }
+    const DynamicList<SolverPerformance<scalar>>& sp =
+        Residuals<scalar>::field(mesh, fieldName);
+    return sp.empty() || sp.last().converged();
+}
+#endif
 
 
 //- A new T managed by tmp, constructed from args

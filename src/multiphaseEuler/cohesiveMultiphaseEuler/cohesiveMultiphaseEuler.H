@@ -37,11 +37,11 @@ Description
       maxDeltaT and fvModels limits; each step logs its criterion,
       "deltaT limited by maxTensionCo" (or maxCo, maxDeltaT, fvModels,
       growth: foamRun's deltaTFactor).
-    - the divergence guard (divergenceGuard.H): a phase fraction out of
-      bounds, a non-finite field or a non-positive T or rho, or p_rgh not
-      converging on maxNonConverged consecutive steps ends the run, after
-      writing the last good time step, with a fatal error naming the
-      field, cell, position and time.
+    - the divergence guard (src/divergenceGuard, one class with v1912's
+      solver): a phase fraction out of bounds, a non-finite field or a
+      non-positive T or rho, or p_rgh not converging on maxNonConverged
+      consecutive steps ends the run, after writing the last good time
+      step, with a fatal error naming the field, cell, position and time.
     - the time controls checked before the first step and each step:
       deltaT, maxCo, maxDeltaT, maxTensionCo and writeInterval must be > 0,
       an error names the entry, system/controlDict and the range.

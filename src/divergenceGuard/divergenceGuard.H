@@ -7,10 +7,17 @@ Class
     Foam::divergenceGuard
 
 Description
-    Stops a diverging two-fluid run cleanly.  The solver calls
-    checkPhaseFractions() after each alpha solve, checkFinite() after each
-    pressure corrector and check() (both, plus the p_rgh convergence) after each
-    time step; together they look for
+    Stops a diverging two-fluid run cleanly: one class for both platforms,
+    the solver cohesiveTwoPhaseEulerFoam (ESI v1912, twoPhaseSystem) and
+    the OpenFOAM-12 solver module cohesiveMultiphaseEuler (multiphaseEuler's
+    phaseSystem, any number of phases).  The API differences are spelt
+    through src/compat; what each platform writes for the last good time
+    is in divergenceGuardESI.C and divergenceGuardFoundation.C.
+
+    The solver calls checkPhaseFractions() after each alpha solve,
+    checkFinite() after each pressure corrector and check() (both, plus the
+    p_rgh convergence) after each time step (the module: in postSolve(),
+    before foamRun's runTime.write()); together they look for
       - a phase fraction outside [-alphaTolerance, alphaMax + alphaTolerance]
         (alphaMax of each phase; 1 for the gas),
       - a NaN or Inf in the phase fractions, velocities, p, p_rgh, the
@@ -25,16 +32,17 @@ Description
 
     The last good time step is the previous one.  After every sound step the
     guard keeps a copy of every field a write would write (each AUTO_WRITE
-    field of the mesh, with its boundary conditions) and the time's state;
-    on a failure it writes these under the previous time's name with
-    uniform/time and the function objects' state (uniform/functionObjects),
-    so that the time is complete and restartable like a normal write
-    (startFrom latestTime continues from it).  When the previous step was
-    itself a write time, or the start time, it is on disk already and
-    nothing is written.  Nothing written before is touched, and the broken
-    step is never written.  The copy costs one set of the written fields in
-    memory and one copy of them per step; writeLastGood off avoids both
-    (the failure then names the last time on disk).
+    field of the mesh, with its boundary conditions; on v1912 also Ur, which
+    the stock write.H derives at a write) and the time's state; on a failure
+    it writes these under the previous time's name with uniform/time (and,
+    on v1912, the function objects' state, uniform/functionObjects), so that
+    the time holds what a normal write holds and is restartable (startFrom
+    latestTime continues from it).  When the previous step was itself a
+    write time, or the start time, it is on disk already and nothing is
+    written.  Nothing written before is touched, and the broken step is
+    never written.  The copy costs one set of the written fields in memory
+    and one copy of them per step; writeLastGood off avoids both (the
+    failure then names the last time on disk).
 
     alphaTolerance defaults to 1e-2: MULES bounds alpha by alphaMax, but the
     implicit phase-pressure correction after it may overshoot a little in a
@@ -57,23 +65,32 @@ Description
 
 SourceFiles
     divergenceGuard.C
+    divergenceGuardESI.C (v1912) or divergenceGuardFoundation.C (OpenFOAM-12)
 
 \*---------------------------------------------------------------------------*/
 
 #ifndef divergenceGuard_H
 #define divergenceGuard_H
 
+#include "cohesiveFoamCompat.H"
 #include "fvMesh.H"
 #include "volFields.H"
 #include "surfaceFields.H"
 #include "PtrList.H"
+#include "UPtrList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
 {
 
+class phaseModel;
+
+#ifdef COHESIVEFOAM_ESI
 class twoPhaseSystem;
+#else
+class phaseSystem;
+#endif
 
 /*---------------------------------------------------------------------------*\
                        Class divergenceGuard Declaration
@@ -81,10 +98,25 @@ class twoPhaseSystem;
 
 class divergenceGuard
 {
+public:
+
+    // Public Typedefs
+
+        //- The phases' system: v1912 twoPhaseEulerFoam's two phases, or
+        //  OpenFOAM-12 multiphaseEuler's any number
+        #ifdef COHESIVEFOAM_ESI
+        typedef twoPhaseSystem fluidSystem;
+        #else
+        typedef phaseSystem fluidSystem;
+        #endif
+
+
+private:
+
     // Private Data
 
         const fvMesh& mesh_;
-        const twoPhaseSystem& fluid_;
+        const fluidSystem& fluid_;
 
         bool active_;
         scalar alphaTolerance_;
@@ -92,7 +124,7 @@ class divergenceGuard
 
         bool writeLastGood_;
 
-        //- Consecutive time steps with a non-converged linear solve
+        //- Consecutive time steps with a non-converged p_rgh solve
         label nNonConverged_;
 
         // The last sound time step (after check())
@@ -143,11 +175,29 @@ class divergenceGuard
         void copyWritten(PtrList<regIOobject>& copies) const;
 
 
+    // Platform hooks (divergenceGuardESI.C, divergenceGuardFoundation.C):
+    // what differs in structure, not in spelling
+
+        //- The solver that owns the guard, for the messages
+        static const char* const solverName_;
+
+        //- The phases, in the system's order
+        UPtrList<const phaseModel> phases() const;
+
+        //- Keep the fields a write derives (not registered AUTO_WRITE) too
+        void keepDerived();
+
+        //- Write the time's state for the last good time step (the current
+        //  time once set to it): uniform/time and whatever else a normal
+        //  write holds; what was written, for the message
+        string writeTimeState(Time& runTime) const;
+
+
 public:
 
     // Constructors
 
-        divergenceGuard(const fvMesh& mesh, const twoPhaseSystem& fluid);
+        divergenceGuard(const fvMesh& mesh, const fluidSystem& fluid);
 
 
     // Member Functions

@@ -2,18 +2,15 @@
   cohesiveFoam: cohesive powder fluidization with the two-fluid model
   Copyright (C) 2026 cohesiveFoam contributors
   License GPL-3.0-or-later: GNU General Public License v3 or later (COPYING)
--------------------------------------------------------------------------------
-Derivative work
-    The part that writes uniform/time follows, in OpenFOAM-12,
-        src/OpenFOAM/db/Time/TimeIO.C (Time::writeTimeDict)
-    (Copyright (C) 2011-2024 OpenFOAM Foundation).
 \*---------------------------------------------------------------------------*/
 
 #include "divergenceGuard.H"
-#include "phaseSystem.H"
+#ifdef COHESIVEFOAM_ESI
+    #include "twoPhaseSystem.H"
+#else
+    #include "phaseSystem.H"
+#endif
 #include "Time.H"
-#include "timeIOdictionary.H"
-#include "Residuals.H"
 #include "OStringStream.H"
 #include "strictEntries.H"
 
@@ -33,12 +30,12 @@ void Foam::divergenceGuard::read()
         (
             control.subDict("divergenceGuard"),
             {"active", "alphaTolerance", "maxNonConverged", "writeLastGood"},
-            "the divergence guard of cohesiveMultiphaseEuler"
+            string("the divergence guard of ") + solverName_
         );
     }
 
-    active_ = dict.lookupOrDefault<bool>("active", true);
-    writeLastGood_ = dict.lookupOrDefault<bool>("writeLastGood", true);
+    active_ = compat::getOrDefault<bool>(dict, "active", true);
+    writeLastGood_ = compat::getOrDefault<bool>(dict, "writeLastGood", true);
     alphaTolerance_ =
         readBounded(dict, "alphaTolerance", 1e-2, bounds::above(0));
     maxNonConverged_ =
@@ -84,7 +81,7 @@ void Foam::divergenceGuard::copyWritten(PtrList<regIOobject>& copies) const
         if (f.writeOpt() == IOobject::AUTO_WRITE)
         {
             // From a tmp: the values and boundary conditions, without the
-            // old-time levels
+            // old-time levels (the copy constructor would copy those too)
             copies.append
             (
                 new FieldType
@@ -92,7 +89,7 @@ void Foam::divergenceGuard::copyWritten(PtrList<regIOobject>& copies) const
                     IOobject
                     (
                         name,
-                        mesh_.time().name(),
+                        compat::timeName(mesh_.time()),
                         mesh_,
                         IOobject::NO_READ,
                         IOobject::NO_WRITE,
@@ -112,7 +109,7 @@ void Foam::divergenceGuard::keep()
 
     lastGoodValue_ = runTime.value();
     lastGoodIndex_ = runTime.timeIndex();
-    lastGoodName_ = runTime.name();
+    lastGoodName_ = compat::timeName(runTime);
     lastGoodDeltaT_ = runTime.deltaTValue();
     lastGoodDeltaT0_ = runTime.deltaT0Value();
     lastGoodOnDisk_ = runTime.writeTime();
@@ -127,6 +124,8 @@ void Foam::divergenceGuard::keep()
         copyWritten<volTensorField>(lastGood_);
         copyWritten<surfaceScalarField>(lastGood_);
         copyWritten<surfaceVectorField>(lastGood_);
+
+        keepDerived();
     }
 }
 
@@ -161,56 +160,20 @@ Foam::string Foam::divergenceGuard::writeLastGood()
     runTime.setTime(lastGoodValue_, lastGoodIndex_);
 
     Info<< "divergenceGuard: writing the last good time step "
-        << runTime.name() << endl;
+        << compat::timeName(runTime) << endl;
 
-    // What a write at that time would have written: the fields ...
+    // What a write at that time would have written: the fields, ...
     for (const regIOobject& f : lastGood_)
     {
         f.write();
     }
 
-    // ... and uniform/time, as Time::writeTimeDict with that step's deltaT
-    timeIOdictionary timeDict
-    (
-        IOobject
-        (
-            "time",
-            runTime.name(),
-            "uniform",
-            runTime,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        )
-    );
-    timeDict.add
-    (
-        "beginTime", runTime.timeToUserTime(runTime.beginTime().value())
-    );
-    timeDict.add
-    (
-        "value",
-        // Time's maxPrecision_ (protected): the digits of a normal write
-        runTime.timeName
-        (
-            runTime.timeToUserTime(lastGoodValue_), 3 - log10(small)
-        )
-    );
-    timeDict.add("name", string(runTime.name()));
-    timeDict.add("index", lastGoodIndex_);
-    timeDict.add("deltaT", runTime.timeToUserTime(lastGoodDeltaT_));
-    timeDict.add("deltaT0", runTime.timeToUserTime(lastGoodDeltaT0_));
-    timeDict.regIOobject::writeObject
-    (
-        IOstream::ASCII,
-        IOstream::currentVersion,
-        IOstream::UNCOMPRESSED,
-        true
-    );
+    // ... and the time's state
+    const string timeState(writeTimeState(runTime));
 
     return
         "the last good time step " + lastGoodName_ + " is written (complete:"
-        " fields and uniform/time; restart from it with startFrom"
+        " fields" + timeState + "; restart from it with startFrom"
         " latestTime)";
 }
 
@@ -234,10 +197,12 @@ void Foam::divergenceGuard::fail
 
     const string lastGood(writeLastGood());
 
+    #ifdef COHESIVEFOAM_FOUNDATION
     // Every rank has reached here (the checks reduce over all of them):
     // wait until each has written its part of the last good time, since
     // the first fatal exit aborts the other ranks (MPI_Abort), mid-write
     returnReduce(true, andOp<bool>());
+    #endif
 
     FatalErrorInFunction
         << "Divergence: " << field << ' ' << what.c_str() << " at time " << t
@@ -253,7 +218,7 @@ void Foam::divergenceGuard::fail
 Foam::divergenceGuard::divergenceGuard
 (
     const fvMesh& mesh,
-    const phaseSystem& fluid
+    const fluidSystem& fluid
 )
 :
     mesh_(mesh),
@@ -266,7 +231,7 @@ Foam::divergenceGuard::divergenceGuard
     lastGood_(),
     lastGoodValue_(mesh.time().value()),
     lastGoodIndex_(mesh.time().timeIndex()),
-    lastGoodName_(mesh.time().name()),
+    lastGoodName_(compat::timeName(mesh.time())),
     lastGoodDeltaT_(mesh.time().deltaTValue()),
     lastGoodDeltaT0_(mesh.time().deltaT0Value()),
     lastGoodOnDisk_(true)
@@ -284,9 +249,11 @@ void Foam::divergenceGuard::checkPhaseFractions()
         return;
     }
 
-    forAll(fluid_.phases(), phasei)
+    const UPtrList<const phaseModel> phases(this->phases());
+
+    forAll(phases, phasei)
     {
-        const phaseModel& phase = fluid_.phases()[phasei];
+        const phaseModel& phase = phases[phasei];
         const label celli = firstNonFinite(phase.primitiveField());
         if (returnReduce(celli >= 0, orOp<bool>()))
         {
@@ -300,9 +267,9 @@ void Foam::divergenceGuard::checkPhaseFractions()
     }
 
     // Within their bounds
-    forAll(fluid_.phases(), phasei)
+    forAll(phases, phasei)
     {
-        const phaseModel& phase = fluid_.phases()[phasei];
+        const phaseModel& phase = phases[phasei];
         const scalarField& alpha = phase.primitiveField();
         const scalar upper = phase.alphaMax() + alphaTolerance_;
         const scalar lower = -alphaTolerance_;
@@ -331,12 +298,13 @@ void Foam::divergenceGuard::checkPhaseFractions()
 
 void Foam::divergenceGuard::checkScalar(const word& name, const bool positive)
 {
-    if (!mesh_.foundObject<volScalarField>(name))
+    const volScalarField* fPtr =
+        compat::findObject<volScalarField>(mesh_, name);
+    if (!fPtr)
     {
         return;
     }
-    const scalarField& f =
-        mesh_.lookupObject<volScalarField>(name).primitiveField();
+    const scalarField& f = fPtr->primitiveField();
 
     const label celli = firstNonFinite(f);
     if (returnReduce(celli >= 0, orOp<bool>()))
@@ -373,42 +341,57 @@ void Foam::divergenceGuard::checkFinite()
         return;
     }
 
-    // Non-finite values in the primary fields (after every pressure
-    // corrector too: a NaN from the pressure equation shows in p and U
-    // first, and the phase fractions are clipped after their solution)
+    const UPtrList<const phaseModel> phases(this->phases());
+
+    // Non-finite values in the primary fields.  Called after every pressure
+    // corrector too: the phase fractions are clipped to [0, 1] after their
+    // solution (max(NaN, 0) is 0), so a NaN from the pressure equation shows
+    // in p and U first, and PIMPLE's next convergence check would otherwise
+    // fail on reading 'nan' back from the solver performance
     wordList scalars{"p", "p_rgh"};
     wordList vectors;
-    forAll(fluid_.phases(), phasei)
+    forAll(phases, phasei)
     {
-        const phaseModel& phase = fluid_.phases()[phasei];
+        const phaseModel& phase = phases[phasei];
         scalars.append(phase.volScalarField::name());
         scalars.append(IOobject::groupName("Theta", phase.name()));
+        #ifdef COHESIVEFOAM_FOUNDATION
         scalars.append(phase.thermo().he().name());
+        #endif
         vectors.append(IOobject::groupName("U", phase.name()));
     }
+    #ifdef COHESIVEFOAM_ESI
+    // v1912's order (the first broken field is the one named): the
+    // energies after all the phase fractions and granular temperatures
+    forAll(phases, phasei)
+    {
+        scalars.append(phases[phasei].thermo().he().name());
+    }
+    #endif
+
     for (const word& name : scalars)
     {
         checkScalar(name, false);
     }
 
     // The thermodynamic state: the next he -> T inversion starts from T
-    forAll(fluid_.phases(), phasei)
+    // and aborts on a negative one
+    forAll(phases, phasei)
     {
-        const phaseModel& phase = fluid_.phases()[phasei];
+        const phaseModel& phase = phases[phasei];
         checkScalar(phase.thermo().T().name(), true);
         checkScalar(phase.rho().name(), true);
     }
 
     for (const word& name : vectors)
     {
-        if (!mesh_.foundObject<volVectorField>(name))
+        const volVectorField* fPtr =
+            compat::findObject<volVectorField>(mesh_, name);
+        if (!fPtr)
         {
             continue;
         }
-        const label celli = firstNonFinite
-        (
-            mesh_.lookupObject<volVectorField>(name).primitiveField()
-        );
+        const label celli = firstNonFinite(fPtr->primitiveField());
         if (returnReduce(celli >= 0, orOp<bool>()))
         {
             fail(name, celli, "is not finite (NaN or Inf)");
@@ -430,14 +413,8 @@ void Foam::divergenceGuard::check()
 
     // The pressure solver converging (p_rgh: the equation that fails
     // first when a two-fluid run diverges)
-    bool converged = true;
     const word stuck("p_rgh");
-    if (Residuals<scalar>::found(mesh_, stuck))
-    {
-        const DynamicList<SolverPerformance<scalar>>& sp =
-            Residuals<scalar>::field(mesh_, stuck);
-        converged = sp.empty() || sp.last().converged();
-    }
+    const bool converged = compat::lastSolveConverged(mesh_, stuck);
 
     nNonConverged_ = converged ? 0 : nNonConverged_ + 1;
     if (nNonConverged_ >= maxNonConverged_)
