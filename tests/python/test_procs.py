@@ -30,8 +30,11 @@ from cohesivefoam import (
 )
 
 
-def _start_slow(tmp_path: Path, *extra: str) -> subprocess.Popen[str]:
-    """A one-point study to t = 5 at 0.1 s per step (100 steps)."""
+def _start_slow(
+    tmp_path: Path, *extra: str, hold: bool = False
+) -> subprocess.Popen[str]:
+    """A one-point study to t = 5 at 0.1 s per step (100 steps); with hold,
+    its solver waits at t = 0.5 until it is ended (as slow as needed)."""
     return subprocess.Popen(
         [
             str(COHESIVEFOAM),
@@ -49,7 +52,7 @@ def _start_slow(tmp_path: Path, *extra: str) -> subprocess.Popen[str]:
             *extra,
         ],
         cwd=tmp_path,
-        env=fake_env(0.1),
+        env={**fake_env(0.1), **({"FAKE_HOLD_NBO": "48"} if hold else {})},
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
@@ -65,7 +68,7 @@ def _pid_alive(pid: int) -> bool:
 
 
 def test_a_second_tool_on_the_same_study_is_refused(tmp_path: Path) -> None:
-    first = _start_slow(tmp_path)
+    first = _start_slow(tmp_path, hold=True)
     case = tmp_path / "regimeMap/NBo48_aCoh0.01_u5"
     try:
         wait_for(lambda: (case / "fake-pid").is_file(), timeout=60)

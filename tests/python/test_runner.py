@@ -198,7 +198,9 @@ def test_interrupt_and_resume(tmp_path: Path) -> None:
     proc = subprocess.Popen(
         [str(COHESIVEFOAM), *args],
         cwd=tmp_path,
-        env=fake_env(0.15),  # slow enough to be caught mid-sweep on an idle machine
+        # the N_Bo 3840 points wait at t = 0.5 (written): the sweep is caught
+        # there however fast or loaded the machine is
+        env={**fake_env(0.02), "FAKE_HOLD_NBO": "3840", "FAKE_HOLD_AT": "0.5"},
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,

@@ -6,6 +6,11 @@
 Application
     Test-cohesionModels
 
+    The same application on both platforms (Make/options): on OpenFOAM-12
+    the closures and Lambert W are in its one libcohesiveKineticTheoryModels
+    (src/multiphaseEuler).  No comment in Make/options: v1912's wmake passes
+    it through the C preprocessor, which refuses a '#' comment.
+
 Description
     Evaluates a cohesion model cell by cell on the case's mesh.  Reads
     system/cohesionTestDict:
