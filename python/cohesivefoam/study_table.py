@@ -62,9 +62,10 @@ def with_error(value: Any, error: Any = None) -> str:
     return f"{v:.3e} ± {e:.2g}"
 
 
-def _key(point: dict[str, Any]) -> tuple[str, float, float, float]:
+def _key(point: dict[str, Any]) -> tuple[str, float, float, float, float]:
     return (
         str(point.get("switches") or ""),
+        float(point.get("d_p") or math.nan),
         float(point.get("N_Bo", math.nan)),
         float(point.get("alphaCoh1", math.nan)),
         float(point.get("uByUmf", math.nan)),
@@ -74,13 +75,19 @@ def _key(point: dict[str, Any]) -> tuple[str, float, float, float]:
 def rows(points: Sequence[dict[str, Any]]) -> tuple[list[str], list[list[str]]]:
     """The table's heading and rows (strings)."""
     switches = any(p.get("switches") for p in points)
+    # a diameter sweep (regime-map --dp): the diameter of each point
+    diameters = any(p.get("d_p") is not None for p in points)
     heading = ["N_Bo", "alpha_coh,1", "u/u_mf"]
+    heading += ["d_p [um]"] if diameters else []
     heading += ["switches"] if switches else []
     heading += [h for h, _, _ in COLUMNS]
     heading += ["window [s]", "largest drift [SE]", "status"]
     out: list[list[str]] = []
     for p in sorted(points, key=_key):
         row = [format_value(float(p[k])) for k in ("N_Bo", "alphaCoh1", "uByUmf")]
+        if diameters:
+            dp = _number(p.get("d_p"))
+            row.append("template's" if dp is None else f"{dp * 1e6:g}")
         row += [str(p.get("switches") or "")] if switches else []
         for _, key, err in COLUMNS:
             if key == "regime":

@@ -113,3 +113,27 @@ def test_table_without_a_study_is_a_clear_error(
         check=False,
     )
     one_line_error(proc, "regime-map.json")
+
+
+def test_table_of_a_diameter_sweep(tmp_path: Path) -> None:
+    """regime-map --dp: each row names its diameter (two points at the same
+    N_Bo and alpha_coh,1 would otherwise read alike), smaller first."""
+    study_dir = tmp_path / "study"
+    records = []
+    for dp, umf in ((148e-6, 1.73e-2), (100e-6, 7.9e-3)):
+        point = study.Point(48.0, 0.05, 5.0, dp=dp, umf=umf)
+        result = analysis.CaseResult(regime="bubbling", F_Rtau_lt_1=0.5)
+        records.append(
+            study.point_record(point, "done", "", study_dir / point.name, result)
+        )
+    study.write_reports(study_dir, records, {})
+    proc = subprocess.run(
+        [str(COHESIVEFOAM), "table", str(study_dir)],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert proc.returncode == 0, proc.stderr
+    lines = proc.stdout.splitlines()
+    assert lines[0].startswith("| N_Bo | alpha_coh,1 | u/u_mf | d_p [um] | regime |")
+    assert [line.split(" | ")[3] for line in lines[2:]] == ["100", "148"]
