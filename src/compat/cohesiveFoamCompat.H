@@ -29,6 +29,20 @@ Description
         lower(s)                        (the same code on both)
         vSmall                          VSMALL = 1e-300 / VSMALL = DBL_MIN
                                         (2.2e-308): v1912's value on both
+        typeHeaderOk<T>(io)             io.typeHeaderOk<T>(true) /
+                                        typeIOobject<T>(io).headerOk()
+        identity(n)                     identity / identityMap
+        lookup(table, key, deflt)       table.lookup(key, deflt) / find
+        at(table, key, deflt)           table(key, deflt) / insert, []
+                                        (the entry, made deflt if missing)
+        field(df)                       df.field() / df.primitiveField()
+                                        (a DimensionedField's values)
+        objectPath<T>(io)               io.objectPath() /
+                                        typeIOobject<T>(io).objectPath()
+                                        (processor-local for a field)
+
+    The function objects' base class (time(), the function-object state,
+    fields()) is compat::fvMeshFunctionObject, fvMeshFunctionObjectCompat.H.
 
     Which API: ESI's wmake rules define OPENFOAM=<version> (1912 here); the
     Foundation defines no version macro, so its absence selects OpenFOAM-12.
@@ -51,6 +65,9 @@ SourceFiles
 #include "objectRegistry.H"
 #include "Time.H"
 #include "tmp.H"
+#include "ListOps.H"
+#include "DimensionedField.H"
+#include "HashTable.H"
 
 #include <utility>
 
@@ -258,6 +275,98 @@ inline word timeName(const Time& runTime)
     return runTime.timeName();
     #else
     return runTime.name();
+    #endif
+}
+
+
+//- T itself, in a parameter that takes no part in template deduction
+template<class T>
+struct nonDeduced
+{
+    typedef T type;
+};
+
+
+//- The value of key in table, or deflt when there is none
+template<class T, class Key, class Hash>
+inline T lookup
+(
+    const HashTable<T, Key, Hash>& table,
+    const Key& key,
+    const typename nonDeduced<T>::type& deflt
+)
+{
+    #ifdef COHESIVEFOAM_ESI
+    return table.lookup(key, deflt);
+    #else
+    const auto iter = table.find(key);
+    return iter != table.end() ? *iter : deflt;
+    #endif
+}
+
+
+//- The value of key in table, inserted as deflt when there is none
+template<class T, class Key, class Hash>
+inline T& at
+(
+    HashTable<T, Key, Hash>& table,
+    const Key& key,
+    const typename nonDeduced<T>::type& deflt
+)
+{
+    #ifdef COHESIVEFOAM_ESI
+    return table(key, deflt);
+    #else
+    if (!table.found(key))
+    {
+        table.insert(key, deflt);
+    }
+    return table[key];
+    #endif
+}
+
+
+//- The values of a DimensionedField (OpenFOAM-12's field() is private)
+template<class Type, class GeoMesh>
+inline const Field<Type>& field(const DimensionedField<Type, GeoMesh>& df)
+{
+    return df;
+}
+
+
+//- The list 0, 1, ..., n - 1
+inline labelList identity(const label n)
+{
+    #ifdef COHESIVEFOAM_ESI
+    return Foam::identity(n);
+    #else
+    return identityMap(n);
+    #endif
+}
+
+
+//- Does io's file exist with a header of class Type?  (v1912 keeps the
+//  header read in io, hence not const)
+template<class Type>
+inline bool typeHeaderOk(IOobject& io)
+{
+    #ifdef COHESIVEFOAM_ESI
+    return io.typeHeaderOk<Type>(true);
+    #else
+    return typeIOobject<Type>(io).headerOk();
+    #endif
+}
+
+
+//- The path of io's file, for an object of class Type (a field's is the
+//  processor's own when decomposed)
+template<class Type>
+inline fileName objectPath(const IOobject& io)
+{
+    #ifdef COHESIVEFOAM_ESI
+    return io.objectPath();
+    #else
+    return typeIOobject<Type>(io).objectPath();
     #endif
 }
 

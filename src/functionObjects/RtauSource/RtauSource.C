@@ -11,7 +11,7 @@
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
-const Foam::Enum<Foam::functionObjects::RtauSource::cellSet>
+const Foam::compat::Enum<Foam::functionObjects::RtauSource::cellSet>
 Foam::functionObjects::RtauSource::cellSetNames
 ({
     { cellSet::bed, "bed" },
@@ -56,7 +56,7 @@ void Foam::functionObjects::RtauSource::checkStoredCells
             << dict.name() << " differs from RtauCells = " << stored
             << " of the stored state of " << fo.type() << " '" << fo.name()
             << "' (uniform/functionObjects/functionObjectProperties of time "
-            << fo.time().timeName() << "): keep " << stored << " or set"
+            << compat::timeName(fo.time()) << "): keep " << stored << " or set"
             << " restartOnRestart true"
             << exit(FatalIOError);
     }
@@ -71,10 +71,10 @@ Foam::tmp<Foam::scalarField> Foam::functionObjects::RtauSource::mask
 {
     if (cells == cellSet::all)
     {
-        return tmp<scalarField>::New(bed.size(), scalar(1));
+        return compat::tmpNew<scalarField>(bed.size(), scalar(1));
     }
 
-    return tmp<scalarField>::New(bed);
+    return compat::tmpNew<scalarField>(bed);
 }
 
 
@@ -129,7 +129,10 @@ Foam::functionObjects::RtauSource::field
     );
 
     // tau_yield <= 0 (no cohesion): a ratio beyond any bin (overflow)
-    const dimensionedScalar tauSmall("tauSmall", tyield().dimensions(), VSMALL);
+    const dimensionedScalar tauSmall
+    (
+        "tauSmall", tyield().dimensions(), compat::vSmall
+    );
 
     return
         tshear()/max(tyield(), tauSmall)

@@ -38,7 +38,7 @@ SourceFiles
 #define functionObjects_RtauSource_H
 
 #include "volFields.H"
-#include "Enum.H"
+#include "cohesiveFoamCompat.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -65,7 +65,7 @@ public:
     };
 
     //- Names of the cell sets (entry RtauCells)
-    static const Enum<cellSet> cellSetNames;
+    static const compat::Enum<cellSet> cellSetNames;
 
 
 private:

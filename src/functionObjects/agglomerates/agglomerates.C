@@ -28,7 +28,7 @@ namespace functionObjects
 }
 
 
-const Foam::Enum<Foam::functionObjects::agglomerates::criterion>
+const Foam::compat::Enum<Foam::functionObjects::agglomerates::criterion>
 Foam::functionObjects::agglomerates::criterionNames
 ({
     { criterion::tensile, "tensile" },
@@ -36,7 +36,7 @@ Foam::functionObjects::agglomerates::criterionNames
 });
 
 
-const Foam::Enum<Foam::functionObjects::agglomerates::location>
+const Foam::compat::Enum<Foam::functionObjects::agglomerates::location>
 Foam::functionObjects::agglomerates::locationNames
 ({
     { location::wall, "wall" },
@@ -183,10 +183,10 @@ Foam::scalar Foam::functionObjects::agglomerates::readDp
         false
     );
 
-    if (io.typeHeaderOk<IOdictionary>(true))
+    if (compat::typeHeaderOk<IOdictionary>(io))
     {
         const IOdictionary props(io);
-        const dictionary* phaseDict = props.findDict(phaseName_);
+        const dictionary* phaseDict = compat::findDict(props, phaseName_);
         if
         (
             phaseDict
@@ -245,11 +245,11 @@ Foam::boolList Foam::functionObjects::agglomerates::candidates
         (
             getField<scalar>(pCompressiveName_, "pCompressive")
         );
-        crit = tpT().field() + tpC().field();
+        crit = compat::field(tpT()) + compat::field(tpC());
     }
     else
     {
-        crit = Rtau_.field(*this)().field() - 1;
+        crit = compat::field(Rtau_.field(*this)()) - 1;
     }
 
     boolList mask(alpha.size());
@@ -279,7 +279,7 @@ Foam::scalar Foam::functionObjects::agglomerates::equivalentDiameter
                 thickness = span[d];
             }
         }
-        if (thickness > VSMALL)
+        if (thickness > compat::vSmall)
         {
             return sqrt(4*V/(constant::mathematical::pi*thickness));
         }
@@ -335,7 +335,7 @@ void Foam::functionObjects::agglomerates::writeIdField() const
         IOobject
         (
             "agglomerateID",
-            time().timeName(),
+            compat::timeName(time()),
             mesh_,
             IOobject::NO_READ,
             IOobject::NO_WRITE,
@@ -584,7 +584,7 @@ void Foam::functionObjects::agglomerates::sample()
         {
             continue;
         }
-        label k = localIndex.lookup(region[celli], -1);
+        label k = compat::lookup(localIndex, region[celli], -1);
         if (k < 0)
         {
             k = localIndex.size();
@@ -619,19 +619,21 @@ void Foam::functionObjects::agglomerates::sample()
         const label j = label(prevId[celli] + 0.5);
         if (j > 0)
         {
-            overlaps[k](j, 0) += V[celli];
+            compat::at(overlaps[k], j, 0) += V[celli];
         }
     }
 
     // Overlap triples (global label, identity, volume)
     DynamicList<scalar> overlapRecords;
-    forAllConstIters(localIndex, iter)
+    // (toc(): the tables' own order, as their iterators, on both APIs)
+    for (const label g : localIndex.toc())
     {
-        forAllConstIters(overlaps[iter.val()], oiter)
+        const Map<scalar>& overlapsOfg = overlaps[localIndex[g]];
+        for (const label j : overlapsOfg.toc())
         {
-            overlapRecords.append(scalar(iter.key()));
-            overlapRecords.append(scalar(oiter.key()));
-            overlapRecords.append(oiter.val());
+            overlapRecords.append(scalar(g));
+            overlapRecords.append(scalar(j));
+            overlapRecords.append(overlapsOfg[j]);
         }
     }
 
@@ -662,7 +664,7 @@ void Foam::functionObjects::agglomerates::sample()
         {
             const regionRecord part(regionRecord::unpack(&recs[s]));
             const label g = label(part.globalLabel);
-            const label k = regionOf.lookup(g, -1);
+            const label k = compat::lookup(regionOf, g, -1);
             if (k < 0)
             {
                 regionOf.insert(g, merged.size());
@@ -676,7 +678,7 @@ void Foam::functionObjects::agglomerates::sample()
     }
 
     const label nRegions = regionOf.size();
-    labelList order(identity(nRegions));
+    labelList order(compat::identity(nRegions));
     std::stable_sort
     (
         order.begin(),
@@ -699,7 +701,7 @@ void Foam::functionObjects::agglomerates::sample()
         for (label s = 0; s < recs.size(); s += 3)
         {
             const label i = indexOf[regionOf[label(recs[s])]];
-            overlap[i](label(recs[s + 1]), 0) += recs[s + 2];
+            compat::at(overlap[i], label(recs[s + 1]), 0) += recs[s + 2];
         }
     }
 
@@ -727,7 +729,7 @@ void Foam::functionObjects::agglomerates::sample()
         {
             continue;
         }
-        const label other = heir.lookup(j, -1);
+        const label other = compat::lookup(heir, j, -1);
         if (other < 0 || clearlyGreater(overlap[i][j], overlap[other][j]))
         {
             heir.set(j, i);
@@ -750,7 +752,7 @@ void Foam::functionObjects::agglomerates::sample()
         diameters[i] = equivalentDiameter(merged[order[i]].V)/dp_;
 
         const label j = parent[i];
-        if (j > 0 && heir.lookup(j, -1) == i && liveIndex.found(j))
+        if (j > 0 && compat::lookup(heir, j, -1) == i && liveIndex.found(j))
         {
             ids[i] = j;
             origin[i] = "continued";
@@ -808,7 +810,8 @@ void Foam::functionObjects::agglomerates::sample()
             sumLifetime_ += lifetime;
             if (os.valid())
             {
-                os()<< time().timeName() << ' ' << j << ' ' << liveBorn_[k]
+                os()<< compat::timeName(time()) << ' ' << j << ' '
+                    << liveBorn_[k]
                     << ' ' << liveLastSeen_[k] << ' ' << lifetime << ' '
                     << liveSamples_[k] << ' ' << liveMaxD_[k] << ' '
                     << (overlapped.found(j) ? "merged" : "vanished")
@@ -901,14 +904,14 @@ void Foam::functionObjects::agglomerates::sample()
     nSamples_ += 1;
 
     const scalar solidsFraction =
-        solidsTotal > VSMALL ? Vssum/solidsTotal : 0;
+        solidsTotal > compat::vSmall ? Vssum/solidsTotal : 0;
     const scalar meanD = nRegions ? sum(diameters)/nRegions : 0;
 
     const scalarList values
     ({
         scalar(nRegions),
         solidsFraction,
-        volumeTotal > VSMALL ? Vsum/volumeTotal : 0,
+        volumeTotal > compat::vSmall ? Vsum/volumeTotal : 0,
         meanD,
         nRegions ? max(diameters) : 0,
         nLocation[0],
@@ -956,7 +959,8 @@ void Foam::functionObjects::agglomerates::sample()
         const regionRecord& r = merged[order[i]];
         const vector centroid(r.centroid());
         regionsPtr_()
-            << time().timeName() << ' ' << i << ' ' << ids[i] << ' ' << r.V
+            << compat::timeName(time()) << ' ' << i << ' ' << ids[i]
+            << ' ' << r.V
             << ' ' << r.Vs << ' ' << 1e3*diameters[i]*dp_ << ' '
             << diameters[i] << ' ' << r.Vs/r.V << ' ' << centroid.x()
             << ' ' << centroid.y() << ' ' << centroid.z() << ' ' << where[i]
@@ -985,7 +989,7 @@ void Foam::functionObjects::agglomerates::sample()
         sizePtr_ = newFile("sizeDistribution.dat", header.str());
     }
     OFstream& os = sizePtr_();
-    os  << time().timeName();
+    os  << compat::timeName(time());
     scalar cumulative = 0;
     for (const scalar c : counts)
     {
@@ -1010,7 +1014,7 @@ void Foam::functionObjects::agglomerates::writeState()
     setPreciseProperty("sumLifetime", sumLifetime_);
 
     volScalarField& track = trackIDPtr_();
-    track.instance() = time().timeName();
+    track.instance() = compat::timeName(time());
     writeStateField(track);
 
     if (writeField_)

@@ -130,7 +130,7 @@ SourceFiles
 
 #include "cohesivePhaseFunctionObject.H"
 #include "RtauSource.H"
-#include "Enum.H"
+#include "cohesiveFoamCompat.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -157,7 +157,7 @@ public:
     };
 
     //- Names of the criteria
-    static const Enum<criterion> criterionNames;
+    static const compat::Enum<criterion> criterionNames;
 
     //- Where a region is, in the order of precedence
     enum class location
@@ -169,7 +169,7 @@ public:
     };
 
     //- Names of the locations
-    static const Enum<location> locationNames;
+    static const compat::Enum<location> locationNames;
 
 
 private:

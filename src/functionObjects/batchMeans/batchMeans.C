@@ -58,17 +58,17 @@ Foam::batchMeans::batchMeans(const label maxBatches)
 
 Foam::batchMeans::batchMeans(const dictionary& state)
 :
-    batchMeans(state.get<label>("maxBatches"))
+    batchMeans(compat::get<label>(state, "maxBatches"))
 {
-    batchSize_ = state.get<label>("batchSize");
-    nSamples_ = state.get<label>("nSamples");
-    numSum_ = state.get<scalar>("numSum");
-    denSum_ = state.get<scalar>("denSum");
-    openNum_ = state.get<scalar>("openNum");
-    openDen_ = state.get<scalar>("openDen");
-    openCount_ = state.get<label>("openCount");
-    batchNum_ = state.get<scalarList>("batchNum");
-    batchDen_ = state.get<scalarList>("batchDen");
+    batchSize_ = compat::get<label>(state, "batchSize");
+    nSamples_ = compat::get<label>(state, "nSamples");
+    numSum_ = compat::get<scalar>(state, "numSum");
+    denSum_ = compat::get<scalar>(state, "denSum");
+    openNum_ = compat::get<scalar>(state, "openNum");
+    openDen_ = compat::get<scalar>(state, "openDen");
+    openCount_ = compat::get<label>(state, "openCount");
+    batchNum_ = compat::get<scalarList>(state, "batchNum");
+    batchDen_ = compat::get<scalarList>(state, "batchDen");
 
     if
     (
@@ -116,7 +116,7 @@ void Foam::batchMeans::add(const scalar num, const scalar den)
 
 Foam::scalar Foam::batchMeans::value() const
 {
-    return mag(denSum_) > VSMALL ? numSum_/denSum_ : 0;
+    return mag(denSum_) > compat::vSmall ? numSum_/denSum_ : 0;
 }
 
 
@@ -133,7 +133,7 @@ void Foam::batchMeans::ratioAndError
 
     const scalar N = sum(num);
     const scalar D = sum(den);
-    if (mag(D) < VSMALL)
+    if (mag(D) < compat::vSmall)
     {
         ratio = 0;
         error = 0;
@@ -181,7 +181,7 @@ Foam::scalar Foam::batchMeans::drift() const
     ratioAndError(K - half, half, R2, SE2);
 
     const scalar se = sqrt(sqr(SE1) + sqr(SE2));
-    if (se < VSMALL)
+    if (se < compat::vSmall)
     {
         // Constant halves: no drift if equal, else an unbounded one
         return
@@ -204,12 +204,15 @@ Foam::scalar Foam::batchMeans::batchCorrelation() const
     scalarField r(K);
     forAll(r, k)
     {
-        r[k] = mag(batchDen_[k]) > VSMALL ? batchNum_[k]/batchDen_[k] : 0;
+        r[k] =
+            mag(batchDen_[k]) > compat::vSmall
+          ? batchNum_[k]/batchDen_[k]
+          : 0;
     }
     r -= average(r);
 
     const scalar c0 = sum(sqr(r));
-    if (c0 < VSMALL)
+    if (c0 < compat::vSmall)
     {
         return 0;
     }

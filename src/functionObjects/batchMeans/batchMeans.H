@@ -71,6 +71,7 @@ SourceFiles
 #include "dictionary.H"
 #include "DynamicList.H"
 #include "scalar.H"
+#include "cohesiveFoamCompat.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

@@ -48,6 +48,7 @@ SourceFiles
 #include "scalarField.H"
 #include "vectorField.H"
 #include "tmp.H"
+#include "cohesiveFoamCompat.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -79,7 +80,7 @@ public:
         //- a/b, 0 while b is 0
         static scalar ratio(const scalar a, const scalar b)
         {
-            return mag(b) > VSMALL ? a/b : 0;
+            return mag(b) > compat::vSmall ? a/b : 0;
         }
 
         scalar alphaBed() const

@@ -44,7 +44,7 @@ void Foam::functionObjects::bedStatistics::readSums(const scalarList& sums)
         FatalIOErrorInFunction(dict_)
             << type() << " '" << name() << "': entry sums of the stored"
             << " state (uniform/functionObjects/functionObjectProperties of"
-            << " time " << time().timeName() << ") has " << sums.size()
+            << " time " << compat::timeName(time()) << ") has " << sums.size()
             << " values, not 7"
             << exit(FatalIOError);
     }
@@ -76,7 +76,7 @@ void Foam::functionObjects::bedStatistics::writeState()
             IOobject
             (
                 name() + ":voidageMean",
-                time().timeName(),
+                compat::timeName(time()),
                 mesh_,
                 IOobject::NO_READ,
                 IOobject::NO_WRITE,
@@ -86,13 +86,13 @@ void Foam::functionObjects::bedStatistics::writeState()
         );
         writeStateField(voidage);
 
-        const dimensionedScalar pSmall("pSmall", dimPressure, VSMALL);
+        const dimensionedScalar pSmall("pSmall", dimPressure, compat::vSmall);
         volScalarField ratio
         (
             IOobject
             (
                 name() + ":tensileToCompressive",
-                time().timeName(),
+                compat::timeName(time()),
                 mesh_,
                 IOobject::NO_READ,
                 IOobject::NO_WRITE,
@@ -136,7 +136,7 @@ void Foam::functionObjects::bedStatistics::writeState()
         for (label bini = 0; bini < nHeightBins_; ++bini)
         {
             const scalar V = profile[nHeightBins_ + bini];
-            if (V > VSMALL)
+            if (V > compat::vSmall)
             {
                 osPtr() << hMin + (bini + 0.5)*dh << ' '
                     << profile[bini]/V << nl;
@@ -293,8 +293,8 @@ void Foam::functionObjects::bedStatistics::sample()
         // Reduced as a list, like the bed sums (bedSampler::sample)
         scalarList pressureV
         ({
-            sum(mag(tpT().field())*bedV),
-            sum(tpC().field()*bedV)
+            sum(mag(compat::field(tpT()))*bedV),
+            sum(compat::field(tpC())*bedV)
         });
         reduceList(pressureV);
         bedTensileV_ += pressureV[0];
@@ -303,8 +303,8 @@ void Foam::functionObjects::bedStatistics::sample()
         nPressureSamples_ += 1;
         scalarField& pTmean = pTensileMeanPtr_->primitiveFieldRef();
         scalarField& pCmean = pCompressiveMeanPtr_->primitiveFieldRef();
-        pTmean += (tpT().field() - pTmean)/nPressureSamples_;
-        pCmean += (tpC().field() - pCmean)/nPressureSamples_;
+        pTmean += (compat::field(tpT()) - pTmean)/nPressureSamples_;
+        pCmean += (compat::field(tpC()) - pCmean)/nPressureSamples_;
     }
 
     // The eps_s histogram of the bed cells

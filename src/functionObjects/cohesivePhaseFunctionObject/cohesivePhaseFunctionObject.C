@@ -75,7 +75,7 @@ void Foam::functionObjects::cohesivePhaseFunctionObject::missingState
 {
     FatalIOErrorInFunction(dict_)
         << type() << " '" << name() << "': the run starts at time "
-        << time().timeName() << ", after timeStart = " << timeStart_
+        << compat::timeName(time()) << ", after timeStart = " << timeStart_
         << ", but the stored state of the earlier samples (" << what.c_str()
         << ") is missing in " << time().timePath() << nl
         << "    The averages would silently restart from scratch.  Restore"
@@ -89,7 +89,7 @@ Foam::fileName
 Foam::functionObjects::cohesivePhaseFunctionObject::outputDir() const
 {
     return
-        time().globalPath()/functionObject::outputPrefix/name()
+        time().globalPath()/compat::outputPrefix()/name()
        /time().timeName(time().startTime().value());
 }
 
@@ -112,7 +112,7 @@ void Foam::functionObjects::cohesivePhaseFunctionObject::writeSeries
     }
 
     OFstream& os = seriesPtr_();
-    os  << time().timeName();
+    os  << compat::timeName(time());
     for (const scalar v : values)
     {
         os  << ' ' << v;
@@ -170,7 +170,8 @@ bool Foam::functionObjects::cohesivePhaseFunctionObject::readBatchState
     {
         WarningInFunction
             << type() << " '" << name() << "': no entry " << key
-            << " in the function-object state of time " << time().timeName()
+            << " in the function-object state of time "
+            << compat::timeName(time())
             << " (uniform/functionObjects/functionObjectProperties): the"
             << " standard errors start afresh, the averages do not"
             << endl;
@@ -204,13 +205,13 @@ Foam::functionObjects::cohesivePhaseFunctionObject::upDirection() const
             false
         );
 
-        if (gIO.typeHeaderOk<uniformDimensionedVectorField>(true))
+        if (compat::typeHeaderOk<uniformDimensionedVectorField>(gIO))
         {
             up = -uniformDimensionedVectorField(gIO).value();
         }
     }
 
-    if (mag(up) < VSMALL)
+    if (mag(up) < compat::vSmall)
     {
         FatalIOErrorInFunction(dict_)
             << "Entry upDirection of " << type() << " '" << name()
@@ -272,6 +273,20 @@ void Foam::functionObjects::cohesivePhaseFunctionObject::checkKnownEntries
     });
 
     wordList valid(common);
+
+    #ifdef COHESIVEFOAM_FOUNDATION
+    // OpenFOAM-12's function-object controls (timeControlFunctionObject)
+    valid.append
+    (
+        wordList
+        ({
+            "startTime", "endTime", "executeAtStart", "executeTimes",
+            "executeFrequencies", "writeTimes", "writeFrequencies",
+            "writeRepeat"
+        })
+    );
+    #endif
+
     valid.append(own);
 
     strictEntries::checkKnownEntries(dict, valid, type() + " '" + name() + "'");
@@ -287,7 +302,7 @@ Foam::functionObjects::cohesivePhaseFunctionObject::cohesivePhaseFunctionObject
     const dictionary& dict
 )
 :
-    fvMeshFunctionObject(name, runTime, dict),
+    compat::fvMeshFunctionObject(name, runTime, dict),
     dict_(dict),
     phaseName_("particles"),
     alphaName_(),
@@ -310,7 +325,7 @@ bool Foam::functionObjects::cohesivePhaseFunctionObject::read
     const dictionary& dict
 )
 {
-    fvMeshFunctionObject::read(dict);
+    compat::fvMeshFunctionObject::read(dict);
 
     dict_ = dict;
     phaseName_ = dict.lookupOrDefault<word>("phase", "particles");
@@ -377,6 +392,11 @@ bool Foam::functionObjects::cohesivePhaseFunctionObject::execute()
     if (time().writeTime())
     {
         writeState();
+
+        #ifdef COHESIVEFOAM_FOUNDATION
+        // v1912's functionObjectList writes the state after execute()
+        writeProperties();
+        #endif
     }
 
     return true;

@@ -42,6 +42,10 @@ Description
       samples); \c restartOnRestart true starts them afresh on purpose.
       A restart at or after timeEnd needs none (no sample follows).
 
+    On OpenFOAM-12 the base class is the Foundation's fvMeshFunctionObject
+    with v1912's state and time() added (src/compat/
+    fvMeshFunctionObjectCompat.H): the same files, the same state file.
+
     All reductions are global (gSum, reduce, listCombineGather), so serial
     and decomposed runs give the same statistics up to round-off.
 
@@ -106,7 +110,7 @@ SourceFiles
 #ifndef functionObjects_cohesivePhaseFunctionObject_H
 #define functionObjects_cohesivePhaseFunctionObject_H
 
-#include "fvMeshFunctionObject.H"
+#include "fvMeshFunctionObjectCompat.H"
 #include "volFields.H"
 #include "OFstream.H"
 #include "batchMeans.H"
@@ -124,7 +128,7 @@ namespace functionObjects
 
 class cohesivePhaseFunctionObject
 :
-    public fvMeshFunctionObject
+    public compat::fvMeshFunctionObject
 {
 protected:
 

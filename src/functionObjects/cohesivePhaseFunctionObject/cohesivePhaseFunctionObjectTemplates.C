@@ -30,14 +30,14 @@ bool Foam::functionObjects::cohesivePhaseFunctionObject::foundField
     IOobject io
     (
         name,
-        time().timeName(),
+        compat::timeName(time()),
         mesh_,
         IOobject::MUST_READ,
         IOobject::NO_WRITE,
         false
     );
 
-    return returnReduce(io.typeHeaderOk<VolFieldType>(true), andOp<bool>());
+    return returnReduce(compat::typeHeaderOk<VolFieldType>(io), andOp<bool>());
 }
 
 
@@ -69,25 +69,28 @@ Foam::functionObjects::cohesivePhaseFunctionObject::getField
     IOobject io
     (
         name,
-        time().timeName(),
+        compat::timeName(time()),
         mesh_,
         IOobject::MUST_READ,
         IOobject::NO_WRITE,
         false
     );
 
-    if (returnReduce(io.typeHeaderOk<VolFieldType>(true), andOp<bool>()))
+    if (returnReduce(compat::typeHeaderOk<VolFieldType>(io), andOp<bool>()))
     {
         // The header sets the stream format (ascii or binary)
-        autoPtr<ISstream> isPtr(fileHandler().NewIFstream(io.objectPath()));
+        autoPtr<ISstream> isPtr
+        (
+            fileHandler().NewIFstream(compat::objectPath<VolFieldType>(io))
+        );
         io.readHeader(isPtr());
         const dictionary fieldDict(isPtr());
 
-        return tmp<IntFieldType>::New
+        return compat::tmpNew<IntFieldType>
         (
             io,
             mesh_,
-            dimensionSet(fieldDict.get<dimensionSet>("dimensions")),
+            dimensionSet(compat::get<dimensionSet>(fieldDict, "dimensions")),
             Field<Type>("internalField", fieldDict, mesh_.nCells())
         );
     }
@@ -96,10 +99,10 @@ Foam::functionObjects::cohesivePhaseFunctionObject::getField
         << "Entry " << entry << " of " << type() << " '" << this->name()
         << "': field " << name << " (" << VolFieldType::typeName
         << ") is neither in the mesh registry nor in time directory "
-        << time().timeName()
+        << compat::timeName(time())
         << exit(FatalIOError);
 
-    return nullptr;
+    return tmp<IntFieldType>();
 }
 
 
@@ -116,7 +119,7 @@ Foam::functionObjects::cohesivePhaseFunctionObject::newStateField
     IOobject io
     (
         this->name() + ":" + name,
-        time().timeName(),
+        compat::timeName(time()),
         mesh_,
         IOobject::MUST_READ,
         IOobject::NO_WRITE,
@@ -126,13 +129,13 @@ Foam::functionObjects::cohesivePhaseFunctionObject::newStateField
     if
     (
         restartAllowed()
-     && returnReduce(io.typeHeaderOk<VolFieldType>(true), andOp<bool>())
+     && returnReduce(compat::typeHeaderOk<VolFieldType>(io), andOp<bool>())
     )
     {
         Info<< "    " << this->name() << ": restarting from "
-            << io.name() << " of time " << time().timeName() << endl;
+            << io.name() << " of time " << compat::timeName(time()) << endl;
 
-        return tmp<VolFieldType>::New(io, mesh_);
+        return compat::tmpNew<VolFieldType>(io, mesh_);
     }
 
     if (stateRequired())
@@ -142,7 +145,7 @@ Foam::functionObjects::cohesivePhaseFunctionObject::newStateField
 
     io.readOpt() = IOobject::NO_READ;
 
-    return tmp<VolFieldType>::New
+    return compat::tmpNew<VolFieldType>
     (
         io,
         mesh_,

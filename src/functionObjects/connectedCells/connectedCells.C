@@ -7,6 +7,7 @@
 #include "connectedCells.H"
 #include "globalIndex.H"
 #include "syncTools.H"
+#include "cohesiveFoamCompat.H"
 
 // * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * * //
 
@@ -21,7 +22,7 @@ Foam::labelList Foam::functionObjects::connectedCells::regions
     const labelUList& nei = mesh.neighbour();
 
     // Union-find over the internal faces, the root the smallest cell
-    labelList parent(identity(nCells));
+    labelList parent(compat::identity(nCells));
     const auto find = [&parent](label c)
     {
         while (parent[c] != c)
@@ -118,7 +119,7 @@ Foam::labelHashSet Foam::functionObjects::connectedCells::patchRegions
 )
 {
     labelHashSet local;
-    for (const label patchi : patchIDs)
+    for (const label patchi : patchIDs.toc())
     {
         for (const label celli : mesh.boundaryMesh()[patchi].faceCells())
         {

@@ -27,7 +27,7 @@ namespace functionObjects
 }
 
 
-const Foam::Enum<Foam::functionObjects::fluidizationRegime::regime>
+const Foam::compat::Enum<Foam::functionObjects::fluidizationRegime::regime>
 Foam::functionObjects::fluidizationRegime::regimeNames
 ({
     { regime::bubbling, "bubbling" },
@@ -68,7 +68,7 @@ Foam::functionObjects::fluidizationRegime::currentEvidence() const
 Foam::scalar Foam::functionObjects::fluidizationRegime::bandFraction() const
 {
     const scalar total = sum(alphaHistogram_);
-    if (total <= VSMALL)
+    if (total <= compat::vSmall)
     {
         return 0;
     }
@@ -198,7 +198,7 @@ bool Foam::functionObjects::fluidizationRegime::channelled
         connectedCells::patchRegions(mesh_, region, outletPatches_)
     );
 
-    for (const label r : fromDistributor)
+    for (const label r : fromDistributor.toc())
     {
         if (toOutlet.found(r))
         {
@@ -442,7 +442,7 @@ void Foam::functionObjects::fluidizationRegime::sample()
     // Cell counts (exact in a scalar, so the reductions' order does not
     // matter): N(R_tau < 1) and N of the sampled cells, N bed, N tensile
     const scalarField sampled(RtauSource::mask(RtauCells_, bed));
-    scalar nBelowOne = sum(sampled*neg(tRtau().field() - 1));
+    scalar nBelowOne = sum(sampled*neg(compat::field(tRtau()) - 1));
     scalar nSampled = sum(sampled);
     scalar nBed = sum(bed);
     scalar nTensile = 0;
@@ -461,7 +461,7 @@ void Foam::functionObjects::fluidizationRegime::sample()
         (
             getField<scalar>(pCompressiveName_, "pCompressive")
         );
-        nTensile = sum(bed*neg(tpT().field() + tpC().field()));
+        nTensile = sum(bed*neg(compat::field(tpT()) + compat::field(tpC())));
     }
 
     reduce(nBelowOne, sumOp<scalar>());
@@ -472,7 +472,7 @@ void Foam::functionObjects::fluidizationRegime::sample()
     // Pool the eps_s mean and M2 of this sample (two passes) with the
     // running ones (Chan, Golub & LeVeque)
     const scalar Wb = bedSums.bedV;
-    if (Wb > VSMALL)
+    if (Wb > compat::vSmall)
     {
         const scalar meanb = bedSums.bedAlphaV/Wb;
         const scalar M2b = gSum(bedV*sqr(alpha - meanb));
@@ -506,7 +506,7 @@ void Foam::functionObjects::fluidizationRegime::sample()
 
     // The centre of mass's velocity, over every cell
     const scalarField alphaV(alpha*V);
-    const scalar liftNum = gSum(alphaV*(tU().field() & up_));
+    const scalar liftNum = gSum(alphaV*(compat::field(tU()) & up_));
     const scalar liftDen = gSum(alphaV);
 
     const scalar channel = channelled(alpha) ? 1 : 0;
@@ -531,7 +531,8 @@ void Foam::functionObjects::fluidizationRegime::sample()
     if (label(r) != lastRegime_)
     {
         Info<< type() << ' ' << name() << ": regime "
-            << regimeNames[r] << " at time " << time().timeName() << endl;
+            << regimeNames[r] << " at time " << compat::timeName(time())
+            << endl;
         lastRegime_ = label(r);
     }
 
@@ -565,7 +566,7 @@ void Foam::functionObjects::fluidizationRegime::sample()
         }
 
         OFstream& os = seriesPtr_();
-        os  << time().timeName() << ' ' << regimeNames[r]
+        os  << compat::timeName(time()) << ' ' << regimeNames[r]
             << ' ' << e.F
             << ' ' << e.alphaSpread
             << ' ' << e.alphaBed

@@ -191,7 +191,7 @@ SourceFiles
 #include "batchMeans.H"
 #include "bedSampler.H"
 #include "RtauSource.H"
-#include "Enum.H"
+#include "cohesiveFoamCompat.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -221,7 +221,7 @@ public:
     };
 
     //- Names of the regimes
-    static const Enum<regime> regimeNames;
+    static const compat::Enum<regime> regimeNames;
 
     //- The running values the regime is decided by
     struct evidence

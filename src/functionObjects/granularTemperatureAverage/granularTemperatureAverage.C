@@ -108,9 +108,9 @@ void Foam::functionObjects::granularTemperatureAverage::sample()
         getField<scalar>(ThetaName_, "Theta")
     );
 
-    const scalarField alphaV(talpha().field()*mesh_.V().field());
+    const scalarField alphaV(compat::field(talpha())*compat::field(mesh_.V()));
 
-    const scalar sumAlphaThetaV = gSum(alphaV*tTheta().field());
+    const scalar sumAlphaThetaV = gSum(alphaV*compat::field(tTheta()));
     const scalar sumAlphaV = gSum(alphaV);
 
     nSamples_ += 1;
@@ -121,7 +121,7 @@ void Foam::functionObjects::granularTemperatureAverage::sample()
     }
 
     const scalar instant =
-        sumAlphaV > VSMALL ? sumAlphaThetaV/sumAlphaV : 0;
+        sumAlphaV > compat::vSmall ? sumAlphaThetaV/sumAlphaV : 0;
 
     Log << type() << ' ' << name() << ": <Theta> = " << ThetaMean()
         << " (instantaneous " << instant << ")" << endl;

@@ -99,12 +99,15 @@ Foam::functionObjects::solidsVelocityVariance::averages() const
     P.zz() = solD.z() == 1 ? 1 : 0;
     const label nD = mesh_.nSolutionD();
 
-    const scalarField WV(weightPtr_().primitiveField()*mesh_.V().field());
+    const scalarField WV
+    (
+        weightPtr_().primitiveField()*compat::field(mesh_.V())
+    );
     const symmTensorField& R = UVariancePtr_().primitiveField();
 
     const scalar sumWV = gSum(WV);
 
-    if (sumWV < VSMALL)
+    if (sumWV < compat::vSmall)
     {
         return Pair<scalar>(0, 0);
     }
@@ -131,8 +134,8 @@ void Foam::functionObjects::solidsVelocityVariance::sample()
     // West (1979) weighted update
     const scalarField& w = talpha();
     const scalarField Wnew(W + w);
-    const scalarField f(w/max(Wnew, VSMALL));
-    const vectorField delta(tU().field() - Umean);
+    const scalarField f(w/max(Wnew, compat::vSmall));
+    const vectorField delta(compat::field(tU()) - Umean);
 
     Umean += f*delta;
     R = (1 - f)*R + (f*(1 - f))*sqr(delta);
