@@ -284,7 +284,8 @@ def test_gu_without_the_theta_source_is_fatal(of12_lib: Path, tmp_path: Path) ->
 def test_tutorial_runs_a_few_steps(of12_lib: Path, tmp_path: Path) -> None:
     """liBed2D-openfoam-12 with Gu (N_Bo 960), serially, 0.5 ms: the end
     time is written and the diagnostics show tension.  The copy keeps the
-    checkout's layout (the Allrun finds the library in ../../../platforms)."""
+    checkout's layout (the Allrun finds the libraries in ../../../platforms,
+    the statistics' templates in ../../../etc)."""
     top = tmp_path / "checkout"
     shutil.copytree(
         TOP / "tutorials/cohesiveFluidisedBed",
@@ -294,6 +295,7 @@ def test_tutorial_runs_a_few_steps(of12_lib: Path, tmp_path: Path) -> None:
         ],
     )
     (top / "platforms").symlink_to(TOP / "platforms")
+    (top / "etc").symlink_to(TOP / "etc")  # the statistics' templates
     case = top / "tutorials/cohesiveFluidisedBed/liBed2D-openfoam-12"
     proc = of12("./Allrun", "-endTime", "0.0005", cwd=case, timeout=3600)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]

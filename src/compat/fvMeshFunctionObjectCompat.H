@@ -18,6 +18,8 @@ Description
       has and it lacks:
 
         time()                  v1912's accessor (OpenFOAM-12: time_)
+        executeAtStart()        false (v1912 does not execute at the start
+                                time; OpenFOAM-12 does by default)
         fields()                OpenFOAM-12's pure virtual: none (the
                                 objects read what they need themselves, the
                                 internal field only, so foamPostProcess
@@ -154,6 +156,15 @@ public:
         const Time& time() const
         {
             return time_;
+        }
+
+        //- Never at the start time, as on v1912: every execute() is a
+        //  sample, and a restart's start time was the previous run's last
+        //  sample (OpenFOAM-12's default, executeAtStart yes, would count
+        //  it twice)
+        virtual bool executeAtStart() const
+        {
+            return false;
         }
 
         //- No fields for foamPostProcess to construct (see above)

@@ -14,6 +14,7 @@ Provenance
 #include "SubField.H"
 #include "error.H"
 #include "IOstream.H"
+#include "cohesiveFoamCompat.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 

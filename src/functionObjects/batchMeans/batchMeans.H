@@ -71,7 +71,6 @@ SourceFiles
 #include "dictionary.H"
 #include "DynamicList.H"
 #include "scalar.H"
-#include "cohesiveFoamCompat.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

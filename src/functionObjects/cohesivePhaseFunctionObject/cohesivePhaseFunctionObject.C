@@ -205,10 +205,22 @@ Foam::functionObjects::cohesivePhaseFunctionObject::upDirection() const
             false
         );
 
+        #ifdef COHESIVEFOAM_ESI
         if (compat::typeHeaderOk<uniformDimensionedVectorField>(gIO))
         {
             up = -uniformDimensionedVectorField(gIO).value();
         }
+        #else
+        // g is a global object, read by the master: OpenFOAM-12's header
+        // check (typeIOobject) would look in processor*/constant instead
+        gIO.readOpt() = IOobject::READ_IF_PRESENT;
+        up =
+           -uniformDimensionedVectorField
+            (
+                gIO,
+                dimensionedVector(dimAcceleration, Zero)
+            ).value();
+        #endif
     }
 
     if (mag(up) < compat::vSmall)
@@ -280,7 +292,7 @@ void Foam::functionObjects::cohesivePhaseFunctionObject::checkKnownEntries
     (
         wordList
         ({
-            "startTime", "endTime", "executeAtStart", "executeTimes",
+            "startTime", "endTime", "executeTimes",
             "executeFrequencies", "writeTimes", "writeFrequencies",
             "writeRepeat"
         })

@@ -180,6 +180,15 @@ void Foam::RASModels::cohesiveKineticTheoryModel::updateDiagnostics
     tauYield_ = cohesionModel_->tauYield(alpha, sigmaC_);
     pTensile_ = cohesionModel_->pTensile(alpha, sigmaC_);
 
+    // As v1912's: the kinetic granular pressure (the stock model's
+    // coefficient with its gs0 and this Theta) plus the force chains
+    pCompressive_ =
+        granularPressureModel_->granularPressureCoeff
+        (
+            alpha, stockField("gs0"), phase_.rho(), e_
+        )*Theta()
+      + cohesionModel_->pForceChain(alpha, sigmaC_);
+
     if
     (
         cohesionModel_->shearStress()
@@ -225,6 +234,11 @@ Foam::RASModels::cohesiveKineticTheoryModel::cohesiveKineticTheoryModel
         dimArea/dimTime,
         compat::getOrDefault<scalar>(coeffDict_, "maxNut", 1000)
     ),
+    e_("e", dimless, compat::get<scalar>(coeffDict_, "e")),
+    granularPressureModel_
+    (
+        kineticTheoryModels::granularPressureModel::New(coeffDict_)
+    ),
     writeDiagnostics_
     (
         compat::getOrDefault<Switch>(coeffDict_, "writeDiagnostics", false)
@@ -246,7 +260,8 @@ Foam::RASModels::cohesiveKineticTheoryModel::cohesiveKineticTheoryModel
     pTensile_(phaseField("pTensile", dimPressure)),
     tauShear_(phaseField("tauShear", dimPressure)),
     Rtau_(phaseField("Rtau", dimless)),
-    gammaDot_(phaseField("gammaDot", inv(dimTime)))
+    gammaDot_(phaseField("gammaDot", inv(dimTime))),
+    pCompressive_(phaseField("pCompressive", dimPressure))
 {
     // Unknown entries (typos) first, then the ranges: a misspelled
     // 'cohesionModel' is reported as such, not as a missing entry
@@ -372,6 +387,7 @@ bool Foam::RASModels::cohesiveKineticTheoryModel::read()
     coeffDict().lookup("equilibrium") >> equilibrium_;
     maxNut_.value() =
         compat::getOrDefault<scalar>(coeffDict(), "maxNut", 1000);
+    e_.value() = compat::get<scalar>(coeffDict(), "e");
     writeDiagnostics_ =
         compat::getOrDefault<Switch>(coeffDict(), "writeDiagnostics", false);
     checkCoeffs();
@@ -396,7 +412,8 @@ bool Foam::RASModels::cohesiveKineticTheoryModel::read()
     for
     (
         volScalarField* f
-      : {&tauYield_, &pTensile_, &tauShear_, &Rtau_, &gammaDot_}
+      : {&tauYield_, &pTensile_, &tauShear_, &Rtau_, &gammaDot_,
+         &pCompressive_}
     )
     {
         f->writeOpt() = wOpt;

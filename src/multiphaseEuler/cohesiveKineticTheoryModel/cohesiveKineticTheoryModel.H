@@ -55,9 +55,11 @@ Description
 
     Not available on OpenFOAM-12 (fatal when switched on): the Gu switch
     scaleBulkViscosity (lambda is private to kineticTheoryModel and not
-    written), and the diagnostics ps and pCompressive (they need the
-    private granular pressure and frictional sub-models).  The diagnostics
-    tauYield, pTensile, tauShear, Rtau and gammaDot (<field>.<phase>) are.
+    written), and the diagnostic ps (it needs the private frictional
+    sub-model).  The diagnostics tauYield, pTensile, tauShear, Rtau,
+    gammaDot and pCompressive (<field>.<phase>; pCompressive from a copy of
+    the granular-pressure model selected by the same entry, with the stock
+    gs0) are, and are registered for the function objects.
 
 Usage
     constant/momentumTransport.particles:
@@ -127,6 +129,13 @@ class cohesiveKineticTheoryModel
             Switch equilibrium_;
             dimensionedScalar maxNut_;
 
+            //- Coefficient of restitution and granular-pressure model,
+            //  for the diagnostic pCompressive (the base's are private):
+            //  the same entries, so the same model and value
+            dimensionedScalar e_;
+            autoPtr<kineticTheoryModels::granularPressureModel>
+                granularPressureModel_;
+
         Switch writeDiagnostics_;
 
         //- The part of nut_ that is the cohesive viscosity (after maxNut)
@@ -145,6 +154,11 @@ class cohesiveKineticTheoryModel
             volScalarField tauShear_;
             volScalarField Rtau_;
             volScalarField gammaDot_;
+
+            //- p_kt + p_fc: the compressive part of v1912's p_s (the
+            //  function objects' tensile cells are pTensile + pCompressive
+            //  < 0); registered always, written with the diagnostics
+            volScalarField pCompressive_;
 
 
     // Private Member Functions
