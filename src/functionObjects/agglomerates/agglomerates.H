@@ -21,11 +21,11 @@ Description
     union-find over the internal faces of each processor, then min-label
     propagation of the global cell numbers over the coupled faces until no
     label changes anywhere); the per-region sums are gathered to the
-    master.  A region is then numbered by its lowest cell, not by a cell number (the
-    decomposed cell order differs from the serial one): the regions of a
-    sample are sorted by the centre (h, x, y, z) of their lowest cell, h
-    the height along -g, each coordinate rounded to 1e-6 of the mesh's
-    bounding-box diagonal, compared in that order.  That order is the
+    master.  A region is then numbered by its lowest cell, not by a cell
+    number (the decomposed cell order differs from the serial one): the
+    regions of a sample are sorted by the centre (h, x, y, z) of their
+    lowest cell, h the height along -g, each coordinate rounded to 1e-6 of
+    the mesh's bounding-box diagonal, compared in that order.  That order is the
     sample's region index (column index of regions.dat); the identities
     (column id) come from the tracking below, so that they too do not depend
     on the decomposition.

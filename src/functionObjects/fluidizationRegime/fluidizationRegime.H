@@ -132,9 +132,9 @@ Description
 
     Restart: the running sums, each once, in the function-object state:
     the seven batch-means states (FBatches, alphaBedBatches, ...,
-    liftBatches, channelBatches; their sums are those of the averages), the pooled mean and
-    M2 of eps_s, the eps_s histogram of the bed volume (alphaHistogram), the
-    window start and RtauCells (a restart with another RtauCells is a
+    liftBatches, channelBatches; their sums are those of the averages), the
+    pooled mean and M2 of eps_s, the eps_s histogram of the bed volume
+    (alphaHistogram), the window start and RtauCells (a restart with another RtauCells is a
     fatal error).  A state without alphaHistogram, liftBatches or
     channelBatches (written before they existed) restarts them afresh, with
     a warning.  A state
