@@ -134,13 +134,12 @@ Description
     the seven batch-means states (FBatches, alphaBedBatches, ...,
     liftBatches, channelBatches; their sums are those of the averages), the
     pooled mean and M2 of eps_s, the eps_s histogram of the bed volume
-    (alphaHistogram), the window start and RtauCells (a restart with another RtauCells is a
-    fatal error).  A state without alphaHistogram, liftBatches or
-    channelBatches (written before they existed) restarts them afresh, with
-    a warning.  A state
-    written before the standard errors existed (the list sums alone) still
-    restarts: its sums continue the averages, the errors start afresh
-    (with a warning).
+    (alphaHistogram), the window start and RtauCells (a restart with
+    another RtauCells is a fatal error).  A state without alphaHistogram,
+    liftBatches or channelBatches (written before they existed) restarts
+    them afresh, with a warning.  A state written before the standard
+    errors existed (the list sums alone) still restarts: its sums continue
+    the averages, the errors start afresh (with a warning).
 
 Usage
     \verbatim
