@@ -268,6 +268,9 @@ def test_gu_runs_and_changes_the_bed(
     assert max(p_tensile) <= 0 < -min(p_tensile)
     assert max(internal_values(last / "nuCoh.particles")) > 0
     assert (last / "Rtau.particles").is_file()
+    # p_kt + p_fc (registered for the function objects): compressive
+    p_compressive = internal_values(last / "pCompressive.particles")
+    assert min(p_compressive) >= 0 < max(p_compressive)
 
 
 def test_gu_without_the_theta_source_is_fatal(of12_lib: Path, tmp_path: Path) -> None:
@@ -283,7 +286,9 @@ def test_gu_without_the_theta_source_is_fatal(of12_lib: Path, tmp_path: Path) ->
 
 def test_tutorial_runs_a_few_steps(of12_lib: Path, tmp_path: Path) -> None:
     """liBed2D-openfoam-12 with Gu (N_Bo 960), serially, 0.5 ms: the end
-    time is written and the diagnostics show tension.  The copy keeps the
+    time is written, the diagnostics show tension and the statistics
+    (system/cohesiveStatistics, from time 0 here) sampled every step, the
+    packed bed's cells tensile (pTensile + pCompressive < 0).  The copy keeps the
     checkout's layout (the Allrun finds the libraries in ../../../platforms,
     the statistics' templates in ../../../etc)."""
     top = tmp_path / "checkout"
@@ -297,12 +302,24 @@ def test_tutorial_runs_a_few_steps(of12_lib: Path, tmp_path: Path) -> None:
     (top / "platforms").symlink_to(TOP / "platforms")
     (top / "etc").symlink_to(TOP / "etc")  # the statistics' templates
     case = top / "tutorials/cohesiveFluidisedBed/liBed2D-openfoam-12"
-    proc = of12("./Allrun", "-endTime", "0.0005", cwd=case, timeout=3600)
+    proc = of12(
+        "./Allrun", "-endTime", "0.0005", "-averageStart", "0", cwd=case, timeout=3600
+    )
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     log = (case / "log.foamRun").read_text()
     assert "Selecting cohesionModel Gu" in log and log.rstrip().endswith("End")
     p_tensile = internal_values(case / "0.0005/pTensile.particles")
     assert min(p_tensile) < 0
+    steps = log.count("\nTime = ")
+    regime = case / "postProcessing/fluidizationRegime/0/regime.dat"
+    first, *lines = regime.read_text().splitlines()
+    header, rows = first.lstrip("#").split(), [ln.split() for ln in lines]
+    assert len(rows) == steps > 10
+    assert rows[-1][0] == "0.0005"
+    tensile = float(rows[-1][header.index("tensileCellFraction")])
+    assert tensile > 0.5
+    for func in ("shearYieldRatio", "bedStatistics", "agglomerates"):
+        assert (case / "postProcessing" / func / "0").is_dir(), func
 
 
 def test_tutorial_refuses_the_v1912_environment(foam: Runner) -> None:
