@@ -190,7 +190,7 @@ SourceFiles
 #include "batchMeans.H"
 #include "bedSampler.H"
 #include "RtauSource.H"
-#include "Enum.H"
+#include "cohesiveFoamCompat.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -220,7 +220,7 @@ public:
     };
 
     //- Names of the regimes
-    static const Enum<regime> regimeNames;
+    static const compat::Enum<regime> regimeNames;
 
     //- The running values the regime is decided by
     struct evidence
