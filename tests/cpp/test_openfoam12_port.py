@@ -359,10 +359,10 @@ def test_gu_without_the_theta_source_is_fatal(of12_lib: Path, tmp_path: Path) ->
 # -- the tutorial ------------------------------------------------------------
 
 
-def tutorial(tmp_path: Path, **controls: str) -> Path:
+def tutorial(tmp_path: Path, statistics: bool = True, **controls: str) -> Path:
     """A copy of liBed2D-openfoam-12 in the checkout's layout (its Allrun
     finds the libraries in ../../../platforms), with controls set in its
-    system/controlDict."""
+    system/controlDict; without statistics, no function objects."""
     top = tmp_path / "checkout"
     shutil.copytree(
         TOP / "tutorials/cohesiveFluidisedBed",
@@ -376,6 +376,9 @@ def tutorial(tmp_path: Path, **controls: str) -> Path:
     case = top / "tutorials/cohesiveFluidisedBed/liBed2D-openfoam-12"
     control = case / "system/controlDict"
     text = control.read_text()
+    if not statistics:
+        assert text.count('#include "cohesiveStatistics"') == 1
+        text = text.replace('#include "cohesiveStatistics"', "")
     for key, value in controls.items():
         text, n = re.subn(rf"^{key}\s+[^;]*;", f"{key} {value};", text, flags=re.M)
         if n == 0:  # before the runOptions, which may override it
@@ -531,7 +534,9 @@ def test_divergence_guard_writes_the_last_good_time(
     written, and the run restarts from it."""
     dt = 5e-4
     controls = {"adjustTimeStep": "no", "deltaT": f"{dt:g}"}
-    case = tutorial(tmp_path / "diverge", **controls)
+    # without the function objects: on OpenFOAM-12 the guard's last good
+    # time holds the solver's fields, not the fields the objects write
+    case = tutorial(tmp_path / "diverge", statistics=False, **controls)
     allrun(case, "-endTime", "0.05", "-writeInterval", "0.01", check=False)
     log = (case / "log.foamRun").read_text()
     assert "Divergence: alpha.particles" in log, log[-3000:]
@@ -544,7 +549,7 @@ def test_divergence_guard_writes_the_last_good_time(
     times = sorted(d.name for d in case.iterdir() if re.fullmatch(r"[\d.e+-]+", d.name))
     assert times == ["0", last]
 
-    reference = tutorial(tmp_path / "reference", **controls)
+    reference = tutorial(tmp_path / "reference", statistics=False, **controls)
     allrun(reference, "-endTime", last, "-writeInterval", last)
     expected = written_files(reference / last)
     assert "uniform/time" in expected and "alpha.particles" in expected
@@ -583,7 +588,7 @@ def test_divergence_guard_on_two_ranks(of12_lib: Path, tmp_path: Path) -> None:
     (before: rank 0's phi was cut off mid-write and reconstructPar failed
     on it), and reconstructPar makes the time from them."""
     dt = 5e-4
-    case = tutorial(tmp_path, adjustTimeStep="no", deltaT=f"{dt:g}")
+    case = tutorial(tmp_path, statistics=False, adjustTimeStep="no", deltaT=f"{dt:g}")
     allrun(case, "-endTime", "0.05", "-writeInterval", "0.01", "-np", "2", check=False)
     log = (case / "log.foamRun").read_text()
     assert "Divergence: " in log and "is written (complete" in log, log[-3000:]

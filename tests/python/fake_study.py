@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import csv
 import os
+import signal
 import subprocess
 import sys
 import time
@@ -25,6 +26,14 @@ FAKE_BIN = STUDYTOOL / "bin"
 
 
 COHESIVEFOAM = Path(sys.executable).parent / "cohesivefoam"
+
+
+def interruptible() -> None:
+    """Popen's preexec_fn for a tool the test interrupts with SIGINT: the
+    default action back.  A shell that starts a job in the background
+    (``./Alltest &``) starts it with SIGINT ignored, and Python keeps an
+    ignored SIGINT ignored: Ctrl-C would then never reach the tool."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
 
 
 def fake_env(step_sleep: float = 0.0) -> dict[str, str]:

@@ -24,6 +24,7 @@ from fake_study import (
     TEMPLATE,
     fake_env,
     fake_runs,
+    interruptible,
     one_line_error,
     read_csv,
     regime_map,
@@ -201,6 +202,7 @@ def test_interrupt_and_resume(tmp_path: Path) -> None:
         # the N_Bo 3840 points wait at t = 0.5 (written): the sweep is caught
         # there however fast or loaded the machine is
         env={**fake_env(0.02), "FAKE_HOLD_NBO": "3840", "FAKE_HOLD_AT": "0.5"},
+        preexec_fn=interruptible,
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
