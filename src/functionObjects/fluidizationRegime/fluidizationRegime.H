@@ -112,9 +112,9 @@ Description
     The study's stationary bed is not fluidized: the gas bypasses it
     through channels, or it sits on the distributor as one body.  A still
     tensile bed is therefore stationary when it is channelled
-    (channelFractionMin 0.25: the 12 bubbling and clustering beds of the
-    8 d_p screening had a channel in 0 of 21 samples each, the channelled
-    (3840, 0.3) bed in 0.48 +- 0.11 of them) or when it has not expanded
+    (channelFractionMin 0.25: the 10 bubbling and clustering beds and the
+    5 plugs of the 8 d_p screening had a channel in 0 of 21 samples each,
+    the channelled (3840, 0.3) bed in 0.48 +- 0.11 of them) or when it has not expanded
     (alphaBed >= alphaFixedBed, 0.5 = the kinetic theory's alphaMinFriction,
     above which the solids keep enduring contacts: the packed (3840, 0.3)
     bed of the source reading, 0.569, against 0.37 to 0.38 for the still
