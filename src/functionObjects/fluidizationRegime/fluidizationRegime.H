@@ -114,11 +114,12 @@ Description
     tensile bed is therefore stationary when it is channelled
     (channelFractionMin 0.25: the 10 bubbling and clustering beds and the
     5 plugs of the 8 d_p screening had a channel in 0 of 21 samples each,
-    the channelled (3840, 0.3) bed in 0.48 +- 0.11 of them) or when it has not expanded
-    (alphaBed >= alphaFixedBed, 0.5 = the kinetic theory's alphaMinFriction,
-    above which the solids keep enduring contacts: the packed (3840, 0.3)
-    bed of the source reading, 0.569, against 0.37 to 0.38 for the still
-    expanded (3840, 0.01) beds); a bubble-less bed is expanded.
+    the channelled (3840, 0.3) bed in 0.48 +- 0.11 of them) or when it
+    has not expanded (alphaBed >= alphaFixedBed, 0.5 = the kinetic
+    theory's alphaMinFriction, above which the solids keep enduring
+    contacts: the packed (3840, 0.3) bed of the source reading, 0.569,
+    against 0.37 to 0.38 for the still expanded (3840, 0.01) beds); a
+    bubble-less bed is expanded.
 
     Every comparison is inclusive: a value exactly at a threshold meets
     the criterion that threshold bounds (F = FBubbling is
