@@ -214,10 +214,17 @@ def test_interrupt_and_resume(tmp_path: Path) -> None:
         points = study.load_manifest(study_dir)["points"]
         done = [n for n, p in points.items() if p.get("status") == "done"]
         running = [n for n, p in points.items() if p.get("status") == "running"]
-        partial = [
-            n for n in running if 0.25 <= (outputs.latest_time(study_dir / n) or 0) < 1
-        ]
+        # a point with a complete write: the directory of a time appears
+        # before its files, and a SIGINT then would leave nothing to resume
+        partial = [n for n in running if 0.25 <= complete_latest(study_dir / n) < 1]
         return len(done) >= 2 and bool(partial)
+
+    def complete_latest(case: Path) -> float:
+        cut_writes = {float(t) for t, _ in study.incomplete_times(case)}
+        return max(
+            (t for t in outputs.time_directories(case) if t not in cut_writes),
+            default=0.0,
+        )
 
     try:
         wait_for(mid_sweep, timeout=60)
@@ -235,9 +242,8 @@ def test_interrupt_and_resume(tmp_path: Path) -> None:
     for name in cut:
         case = study_dir / name
         # the newest complete time (a kill may cut the write of the last one)
-        cut_writes = {float(t) for t, _ in study.incomplete_times(case)}
-        latest = max(t for t in outputs.time_directories(case) if t not in cut_writes)
-        assert latest is not None and latest < 1
+        latest = complete_latest(case)
+        assert latest < 1
         if latest > 0:
             before[name] = (
                 latest,
