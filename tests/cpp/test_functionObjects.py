@@ -7,6 +7,8 @@ kineticTheory: no Rtau there, so R_tau is taken from given fields).
 
 from __future__ import annotations
 
+import functools
+import hashlib
 import math
 import re
 import shutil
@@ -112,6 +114,91 @@ def write_field(
     )
 
 
+def _foam_list(path: Path) -> list[str]:
+    """The entries of an ascii polyMesh list file, one string each."""
+    text = path.read_text()
+    body = text[text.index("}", text.index("FoamFile")) + 1 :]
+    m = re.search(r"^\s*(\d+)\s*\n\s*\(", body, flags=re.M)
+    assert m, path
+    lines = body[m.end() :].splitlines()
+    return [ln.strip() for ln in lines if ln.strip()][: int(m.group(1))]
+
+
+def face_geometry(case: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Area vectors S_f, owners and neighbours (internal faces) of the mesh."""
+    mesh = case / "constant/polyMesh"
+    digest = hashlib.sha1()
+    for name in ("points", "faces", "owner", "neighbour"):
+        digest.update((mesh / name).read_bytes())
+    return _face_geometry(digest.hexdigest(), mesh)
+
+
+@functools.cache
+def _face_geometry(
+    digest: str, mesh: Path
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """face_geometry of the mesh whose files hash to digest (parsed once:
+    every clone of the stock bed has the same mesh)."""
+    points = np.array(
+        [[float(x) for x in p.strip("()").split()] for p in _foam_list(mesh / "points")]
+    )
+    sf = []
+    for face in _foam_list(mesh / "faces"):
+        loop = points[[int(v) for v in face[face.index("(") + 1 : -1].split()]]
+        # the polygon's area vector: half the sum of the edge cross products
+        sf.append(0.5 * np.cross(loop, np.roll(loop, -1, axis=0)).sum(axis=0))
+    owner = np.array([int(v) for v in _foam_list(mesh / "owner")])
+    neighbour = np.array([int(v) for v in _foam_list(mesh / "neighbour")])
+    return np.array(sf), owner, neighbour
+
+
+def write_solids(
+    case: Path,
+    time: str,
+    alpha: float | Sequence[float] | np.ndarray,
+    u: Sequence[float] | np.ndarray,
+) -> None:
+    """alpha.particles, U.particles and their solids' volume flux
+    alphaPhi.particles = (eps_s U)_f . S_f (linear interpolation inside,
+    the cell's value on the boundary faces), the face field that
+    solidsMotion flux (the default) reads on saved times.  For a uniform
+    eps_s U its reconstruction is eps_s U exactly."""
+    write_field(case, time, "alpha.particles", alpha)
+    write_field(case, time, "U.particles", u, "[0 1 -1 0 0 0 0]")
+    sf, owner, neighbour = face_geometry(case)
+    ncells = int(owner.max()) + 1
+    j = np.broadcast_to(
+        np.asarray(alpha, dtype=float).reshape(-1, 1) * np.asarray(u, dtype=float),
+        (ncells, 3),
+    )
+    nin = len(neighbour)
+    jf = np.concatenate([0.5 * (j[owner[:nin]] + j[neighbour]), j[owner[nin:]]])
+    flux = np.einsum("ij,ij->i", jf, sf)
+    boundary = (case / "constant/polyMesh/boundary").read_text()
+    bcs = []
+    for name, kind, n, start in re.findall(
+        r"(\w+)\s*\{\s*type\s+(\w+);[^}]*?nFaces\s+(\d+);\s*startFace\s+(\d+);",
+        boundary,
+    ):
+        if kind == "empty":
+            bcs.append(f"    {name} {{ type empty; }}")
+            continue
+        first = int(start)
+        values = " ".join(repr(float(f)) for f in flux[first : first + int(n)])
+        bcs.append(
+            f"    {name} {{ type calculated;"
+            f" value nonuniform List<scalar> {n}({values}); }}"
+        )
+    internal = "\n".join(repr(float(f)) for f in flux[:nin])
+    (case / time / "alphaPhi.particles").write_text(
+        "FoamFile\n{\n    version 2.0;\n    format ascii;\n"
+        "    class surfaceScalarField;\n    object alphaPhi.particles;\n}\n"
+        "dimensions [0 3 -1 0 0 0 0];\noriented oriented;\n"
+        f"internalField nonuniform List<scalar> {nin}\n(\n{internal}\n);\n"
+        "boundaryField\n{\n" + "\n".join(bcs) + "\n}\n"
+    )
+
+
 def read_dat(path: Path) -> tuple[list[str], list[list[str]]]:
     lines = path.read_text().splitlines()
     assert lines[0].startswith("#"), path
@@ -145,10 +232,7 @@ def synthetic(meshed_bed: Path, tmp_path: Path) -> Path:
     case = clone(meshed_bed, tmp_path / "synthetic")
     for i, t in enumerate(TIMES):
         even = i % 2 == 1
-        write_field(case, t, "alpha.particles", 0.25 if even else 0.5)
-        write_field(
-            case, t, "U.particles", [0, 1, 0] if even else [1, 3, 0], "[0 1 -1 0 0 0 0]"
-        )
+        write_solids(case, t, 0.25 if even else 0.5, [0, 1, 0] if even else [1, 3, 0])
         write_field(case, t, "Theta.particles", 0.01 * float(t), "[0 2 -2 0 0 0 0]")
         write_field(case, t, "Rtau.particles", 2.0 if even else 0.5)
         write_field(case, t, "pTensile.particles", -1.0, "[1 -1 -2 0 0 0 0]")
@@ -385,8 +469,7 @@ def test_regime_classes(
 ) -> None:
     case = clone(meshed_bed, tmp_path / "regime")
     for t in ["1", "2"]:
-        write_field(case, t, "alpha.particles", alpha)
-        write_field(case, t, "U.particles", u, "[0 1 -1 0 0 0 0]")
+        write_solids(case, t, alpha, u)
         write_field(case, t, "Rtau.particles", rtau)
         write_field(case, t, "pTensile.particles", ptensile, "[1 -1 -2 0 0 0 0]")
         write_field(case, t, "pCompressive.particles", 4.0, "[1 -1 -2 0 0 0 0]")
@@ -429,8 +512,7 @@ def test_band_fraction_decides_uniformity(
     case = clone(meshed_bed, tmp_path / "band")
     cells = np.arange(NCELLS)
     for t in ("1", "2"):
-        write_field(case, t, "alpha.particles", np.where(cells < uniform, 0.41, 0.55))
-        write_field(case, t, "U.particles", [0, 0, 0], "[0 1 -1 0 0 0 0]")
+        write_solids(case, t, np.where(cells < uniform, 0.41, 0.55), [0, 0, 0])
         write_field(case, t, "Rtau.particles", 0.5)
     # every cell is emulsion: alphaBed = alphaEmulsion
     func = f"fluidizationRegime(bandWidth={width})"
@@ -484,8 +566,7 @@ def test_regime_thresholds_are_inclusive(
 
     case = clone(meshed_bed, tmp_path / "regime")
     cells = np.arange(NCELLS)
-    write_field(case, "1", "alpha.particles", alpha)
-    write_field(case, "1", "U.particles", [0, 0, 0], "[0 1 -1 0 0 0 0]")
+    write_solids(case, "1", alpha, [0, 0, 0])
     write_field(case, "1", "Rtau.particles", np.where(cells < below, 0.5, 2.0))
     write_field(
         case,
@@ -547,8 +628,7 @@ def channelled_bed(meshed_bed: Path, tmp_path: Path) -> Path:
     for t, path in CHANNEL_FRAMES.items():
         alpha = np.full(NCELLS, 0.41)
         alpha[[j * NX_BED + i for i, j in path]] = 0.01
-        write_field(case, t, "alpha.particles", alpha)
-        write_field(case, t, "U.particles", [0, 0, 0], "[0 1 -1 0 0 0 0]")
+        write_solids(case, t, alpha, [0, 0, 0])
         write_field(case, t, "Rtau.particles", 0.5)
         write_field(case, t, "pTensile.particles", -5.0, "[1 -1 -2 0 0 0 0]")
         write_field(case, t, "pCompressive.particles", 4.0, "[1 -1 -2 0 0 0 0]")
@@ -654,8 +734,7 @@ def bed_and_freeboard(meshed_bed: Path, tmp_path: Path) -> Path:
     p_s < 0 in cells 0-749 (bed) and 3000-3999 (dilute)."""
     case = clone(meshed_bed, tmp_path / "freeboard")
     cells = np.arange(NCELLS)
-    write_field(case, "1", "alpha.particles", np.where(cells < 3000, 0.5, 0.01))
-    write_field(case, "1", "U.particles", [0, 0, 0], "[0 1 -1 0 0 0 0]")
+    write_solids(case, "1", np.where(cells < 3000, 0.5, 0.01), [0, 0, 0])
     write_field(
         case,
         "1",
@@ -780,13 +859,11 @@ def test_serial_equals_parallel(
     rng = np.random.default_rng(5)
     case = clone(meshed_bed, tmp_path / "random")
     for t in TIMES:
-        write_field(case, t, "alpha.particles", rng.uniform(0, 0.6, NCELLS))
-        write_field(
+        write_solids(
             case,
             t,
-            "U.particles",
+            rng.uniform(0, 0.6, NCELLS),
             rng.normal(0, 0.3, (NCELLS, 3)) * [1, 1, 0],
-            "[0 1 -1 0 0 0 0]",
         )
         write_field(
             case, t, "Theta.particles", rng.uniform(0, 1e-3, NCELLS), "[0 2 -2 0 0 0 0]"
@@ -946,8 +1023,23 @@ def test_restart_continuity(
     # 8e-11 relative at most, the solver tolerances acting on round-off.
     a, b = state_numbers(full, "0.01"), state_numbers(halves, "0.01")
     assert set(a) == set(b)
+    # The solids' motion is measured from the face flux (solidsMotion
+    # flux), whose implicit phase-pressure part carries the alpha solver's
+    # tolerance: the restarted fields differ from the continuous ones by up
+    # to 1e-5 relative in places at T, and the flux by more.  Measured: 2.1e-7
+    # in the sums, 6.7e-6 in a batch; a lost state would still be O(1)
+    motion = (
+        "bedStatistics.sums",
+        "fluidizationRegime.speedBatches",
+        "fluidizationRegime.liftBatches",
+    )
     for key in a:
-        if key.endswith("ounts"):
+        if key.startswith(motion):
+            sums = key.rsplit(".", 1)[-1] in ("sums", "numSum")
+            np.testing.assert_allclose(
+                b[key], a[key], rtol=1e-6 if sums else 1e-4, err_msg=key
+            )
+        elif key.endswith("ounts"):
             # histograms: a cell at a bin edge may change bins
             assert b[key].sum() == a[key].sum(), key
             np.testing.assert_allclose(b[key], a[key], atol=1e-3 * a[key].sum())
@@ -968,7 +1060,9 @@ def test_restart_continuity(
         rb = last_row(out(halves, func, DAT_FILES[func][0], start="0.005"))
         assert ra.keys() == rb.keys()
         for key in ra:
-            assert rb[key] == pytest.approx(ra[key], rel=1e-7, abs=1e-15), (
+            # the flux-measured speed: as its sums above
+            rel = 1e-6 if key == "meanSolidsSpeed" else 1e-7
+            assert rb[key] == pytest.approx(ra[key], rel=rel, abs=1e-15), (
                 func,
                 key,
             )
@@ -1004,7 +1098,8 @@ def test_restart_continuity(
         ra = last_row(out(full, func, DAT_FILES[func][0]))
         rb = last_row(out(legacy, func, DAT_FILES[func][0], start="0.005"))
         for key in keys:
-            assert rb[key] == pytest.approx(ra[key], rel=1e-7, abs=1e-15), (
+            rel = 1e-6 if key == "meanSolidsSpeed" else 1e-7  # as above
+            assert rb[key] == pytest.approx(ra[key], rel=rel, abs=1e-15), (
                 func,
                 key,
             )
@@ -1128,12 +1223,16 @@ def test_state_stored_at_every_case_write(
     # The averages continue the stored ones (the sample count above is the
     # defect's signature); the flow itself restarts to the solver tolerances
     # (not tightened here), which the velocity variance, a small difference
-    # of velocities, magnifies to 4e-7 (measured)
+    # of velocities, magnifies to 4e-7 (measured), and the flux-measured
+    # solids' motion to 1.2e-5 (its standard error) and 1.0e-4 (the drift
+    # of liftVelocity, a difference of two halves' means)
     for func in DAT_FILES:
         ra = last_row(out(full, func, DAT_FILES[func][0]))
         rb = last_row(out(halves, func, DAT_FILES[func][0], start="0.006"))
         for key in ra:
-            assert rb[key] == pytest.approx(ra[key], rel=1e-5, abs=1e-15), (
+            moving = key.startswith(("meanSolidsSpeed", "liftVelocity"))
+            rel = (1e-3 if key.endswith("_drift") else 1e-4) if moving else 1e-5
+            assert rb[key] == pytest.approx(ra[key], rel=rel, abs=1e-15), (
                 func,
                 key,
             )
@@ -1220,10 +1319,14 @@ def test_postprocess_equals_in_run(
         + " }"
         for f in ALL_FUNCS
     )
+    # the stock solver does not write the solids' flux that solidsMotion
+    # flux reads on saved times: the template writes it
+    funcs += "\n    #includeFunc writeSolidsFlux"
     set_control(
         case, funcs, endTime="0.01", writeInterval="0.002", writeFormat="binary"
     )
     site_foam(["twoPhaseEulerFoam"], cwd=case, log="log.run")
+    assert (case / "0.01/alphaPhi.particles").is_file()
     post_case = tmp_path / "post"
     shutil.copytree(case, post_case)
     shutil.rmtree(post_case / "postProcessing")

@@ -96,13 +96,8 @@ def random_fields(case: Path, seed: int = 5) -> Path:
     rng = np.random.default_rng(seed)
     n = tfo.NCELLS
     for t in tfo.TIMES:
-        tfo.write_field(case, t, "alpha.particles", rng.uniform(0, 0.6, n))
-        tfo.write_field(
-            case,
-            t,
-            "U.particles",
-            rng.normal(0, 0.3, (n, 3)) * [1, 1, 0],
-            "[0 1 -1 0 0 0 0]",
+        tfo.write_solids(
+            case, t, rng.uniform(0, 0.6, n), rng.normal(0, 0.3, (n, 3)) * [1, 1, 0]
         )
         tfo.write_field(
             case, t, "Theta.particles", rng.uniform(0, 1e-3, n), "[0 2 -2 0 0 0 0]"

@@ -129,6 +129,14 @@ int main(int argc, char *argv[])
 
     divergenceGuard guard(mesh, fluid);
 
+    // The dispersed phase's volume flux is written with the fields: it is
+    // the flux that moved eps_s (MULES-limited at alphaMax, with the
+    // implicit phase-pressure correction), which U.<phase> is not in a
+    // packed bed, and the function objects' solidsMotion flux reads it on
+    // saved times.  v1912 never reads it back (NO_READ): restarts are
+    // unchanged
+    phase1.alphaPhi().writeOpt() = IOobject::AUTO_WRITE;
+
     // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
     Info<< "\nStarting time loop\n" << endl;

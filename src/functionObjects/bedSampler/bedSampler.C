@@ -73,7 +73,7 @@ Foam::functionObjects::bedSampler::sums
 Foam::functionObjects::bedSampler::sample
 (
     const scalarField& alpha,
-    const vectorField& U,
+    const vectorField& J,
     const scalarField& V,
     const scalarField& bedV
 ) const
@@ -87,7 +87,7 @@ Foam::functionObjects::bedSampler::sample
         sum(alpha*bedV),
         sum(emulsionV),
         sum(alpha*emulsionV),
-        sum(alpha*mag(U)*bedV)
+        sum(mag(J)*bedV)
     });
     Pstream::listCombineGather(local, plusEqOp<scalar>());
     Pstream::listCombineScatter(local);

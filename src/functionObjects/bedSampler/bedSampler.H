@@ -26,7 +26,10 @@ Description
         bedAlphaV       = sum_bed(eps_s V)
         emulsionV       = sum_emulsion(V)
         emulsionAlphaV  = sum_emulsion(eps_s V)
-        bedAlphaSpeedV  = sum_bed(eps_s |u_s| V)
+        bedAlphaSpeedV  = sum_bed(|J| V)
+
+    with J = eps_s u_s the solids' volume flux density of the cells
+    (solidsMotion: from the face flux by default),
 
     and, summed over samples, the time averages
 
@@ -157,12 +160,13 @@ public:
             return bed(alpha, alphaMin_);
         }
 
-        //- The sums of one sample, reduced over the processors; bedV is
+        //- The sums of one sample, reduced over the processors; J is the
+        //  solids' volume flux density eps_s u_s (solidsMotion), bedV is
         //  bed*V (of bed())
         sums sample
         (
             const scalarField& alpha,
-            const vectorField& U,
+            const vectorField& J,
             const scalarField& V,
             const scalarField& bedV
         ) const;

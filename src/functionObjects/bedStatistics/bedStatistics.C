@@ -64,6 +64,11 @@ void Foam::functionObjects::bedStatistics::writeState()
     setPreciseProperty("nPressureSamples", nPressureSamples_);
     setPreciseProperty("sums", writeSums());
     setPreciseProperty("alphaCounts", alphaCounts_);
+    setProperty
+    (
+        solidsMotion::stateKey(),
+        solidsMotion::sourceNames[motion_.motionSource()]
+    );
 
     const volScalarField& alphaMean = alphaMeanPtr_();
     writeStateField(alphaMean);
@@ -200,6 +205,7 @@ Foam::functionObjects::bedStatistics::bedStatistics
                 << " set restartOnRestart true"
                 << exit(FatalIOError);
         }
+        motion_.checkStored(*this, dict);
         alphaCounts_ = counts;
         readSums(getProperty<scalarList>("sums"));
         nSamples_ = getProperty<scalar>("nSamples");
@@ -226,7 +232,7 @@ bool Foam::functionObjects::bedStatistics::read(const dictionary& dict)
 
     cohesivePhaseFunctionObject::read(dict);
 
-    UName_ = fieldName(dict, "U");
+    motion_.read(*this, dict);
     pTensileName_ = fieldName(dict, "pTensile");
     pCompressiveName_ = fieldName(dict, "pCompressive");
 
@@ -244,9 +250,10 @@ bool Foam::functionObjects::bedStatistics::read(const dictionary& dict)
 
     wordList own
     ({
-        "U", "pTensile", "pCompressive", "nHeightBins", "nAlphaBins"
+        "pTensile", "pCompressive", "nHeightBins", "nAlphaBins"
     });
     own.append(bedSampler::entries());
+    own.append(solidsMotion::entries());
     checkKnownEntries(dict, own);
 
     return true;
@@ -259,10 +266,10 @@ void Foam::functionObjects::bedStatistics::sample()
     (
         getField<scalar>(alphaName_, "phase")
     );
-    const tmp<volVectorField::Internal> tU(getField<vector>(UName_, "U"));
 
     const scalarField& alpha = talpha();
     const scalarField& V = mesh_.V();
+    const vectorField J(motion_.fluxDensity(*this, alpha));
 
     // Running per-cell mean
     nSamples_ += 1;
@@ -273,7 +280,7 @@ void Foam::functionObjects::bedStatistics::sample()
 
     const scalarField bed(bed_.bed(alpha));
     const scalarField bedV(bed*V);
-    bedSums_ += bed_.sample(alpha, tU(), V, bedV);
+    bedSums_ += bed_.sample(alpha, J, V, bedV);
 
     if
     (

@@ -87,6 +87,7 @@ SourceFiles
 
 #include "cohesivePhaseFunctionObject.H"
 #include "bedSampler.H"
+#include "solidsMotion.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -105,8 +106,10 @@ class bedStatistics
 {
     // Private Data
 
+        //- How J = eps_s u_s is measured (entry solidsMotion)
+        solidsMotion motion_;
+
         //- Field names
-        word UName_;
         word pTensileName_;
         word pCompressiveName_;
 

@@ -25,6 +25,48 @@ Foam::word Foam::functionObjects::cohesivePhaseFunctionObject::fieldName
 }
 
 
+Foam::tmp<Foam::surfaceScalarField>
+Foam::functionObjects::cohesivePhaseFunctionObject::getFlux
+(
+    const word& name
+) const
+{
+    if (foundObject<surfaceScalarField>(name))
+    {
+        return tmp<surfaceScalarField>
+        (
+            lookupObject<surfaceScalarField>(name)
+        );
+    }
+
+    // postProcess on saved times: the whole field (its boundary values
+    // are fluxes too, and a face field's patches are basic types)
+    IOobject io
+    (
+        name,
+        compat::timeName(time()),
+        mesh_,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+
+    if
+    (
+        returnReduce
+        (
+            compat::typeHeaderOk<surfaceScalarField>(io),
+            andOp<bool>()
+        )
+    )
+    {
+        return compat::tmpNew<surfaceScalarField>(io, mesh_);
+    }
+
+    return tmp<surfaceScalarField>();
+}
+
+
 bool Foam::functionObjects::cohesivePhaseFunctionObject::sampleNow()
 {
     const Time& runTime = time();

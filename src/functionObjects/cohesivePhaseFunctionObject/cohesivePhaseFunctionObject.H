@@ -112,6 +112,7 @@ SourceFiles
 
 #include "fvMeshFunctionObjectCompat.H"
 #include "volFields.H"
+#include "surfaceFields.H"
 #include "OFstream.H"
 #include "batchMeans.H"
 
@@ -292,6 +293,16 @@ public:
             const word& name,
             const word& entry
         ) const;
+
+        //- The dispersed phase's name (entry phase)
+        const word& phaseName() const
+        {
+            return phaseName_;
+        }
+
+        //- The face field \p name (a flux) from the registry or, when not
+        //  there, from the current time directory; empty when in neither
+        tmp<surfaceScalarField> getFlux(const word& name) const;
 
         //- Read the common entries
         virtual bool read(const dictionary& dict);

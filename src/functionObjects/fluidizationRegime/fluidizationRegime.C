@@ -299,6 +299,7 @@ Foam::functionObjects::fluidizationRegime::fluidizationRegime
     )
     {
         RtauSource::checkStoredCells(*this, dict, RtauCells_);
+        motion_.checkStored(*this, dict);
         alphaMean_ = getProperty<scalar>("alphaMean");
         alphaM2_ = getProperty<scalar>("alphaM2");
         nSamples_ = getProperty<scalar>("nSamples");
@@ -354,7 +355,7 @@ bool Foam::functionObjects::fluidizationRegime::read(const dictionary& dict)
 
     Rtau_.read(*this, dict);
     RtauCells_ = RtauSource::readCells(dict);
-    UName_ = fieldName(dict, "U");
+    motion_.read(*this, dict);
     pTensileName_ = fieldName(dict, "pTensile");
     pCompressiveName_ = fieldName(dict, "pCompressive");
 
@@ -408,7 +409,7 @@ bool Foam::functionObjects::fluidizationRegime::read(const dictionary& dict)
 
     wordList own
     ({
-        "U", "pTensile", "pCompressive", "FBubbling", "FBubbleless",
+        "pTensile", "pCompressive", "FBubbling", "FBubbleless",
         "alphaSpreadMax", "alphaDifferenceMax", "speedMax",
         "tensileFractionStationary", "RtauCells", "bandWidth",
         "bandFractionMin", "liftVelocityMax", "upDirection", "channelAlpha",
@@ -416,6 +417,7 @@ bool Foam::functionObjects::fluidizationRegime::read(const dictionary& dict)
         "outletPatches"
     });
     own.append(bedSampler::entries());
+    own.append(solidsMotion::entries());
     own.append(RtauSource::entries());
     checkKnownEntries(dict, own);
 
@@ -429,15 +431,15 @@ void Foam::functionObjects::fluidizationRegime::sample()
     (
         getField<scalar>(alphaName_, "phase")
     );
-    const tmp<volVectorField::Internal> tU(getField<vector>(UName_, "U"));
     const tmp<volScalarField::Internal> tRtau(Rtau_.field(*this));
 
     const scalarField& alpha = talpha();
     const scalarField& V = mesh_.V();
+    const vectorField J(motion_.fluxDensity(*this, alpha));
 
     const scalarField bed(bed_.bed(alpha));
     const scalarField bedV(bed*V);
-    const bedSampler::sums bedSums(bed_.sample(alpha, tU(), V, bedV));
+    const bedSampler::sums bedSums(bed_.sample(alpha, J, V, bedV));
 
     // Cell counts (exact in a scalar, so the reductions' order does not
     // matter): N(R_tau < 1) and N of the sampled cells, N bed, N tensile
@@ -506,7 +508,7 @@ void Foam::functionObjects::fluidizationRegime::sample()
 
     // The centre of mass's velocity, over every cell
     const scalarField alphaV(alpha*V);
-    const scalar liftNum = gSum(alphaV*(compat::field(tU()) & up_));
+    const scalar liftNum = gSum(V*(J & up_));
     const scalar liftDen = gSum(alphaV);
 
     const scalar channel = channelled(alpha) ? 1 : 0;
@@ -603,6 +605,11 @@ void Foam::functionObjects::fluidizationRegime::writeState()
     setPreciseProperty("nSamples", nSamples_);
     setPreciseProperty("windowStart", windowStart_);
     setProperty("RtauCells", RtauSource::cellSetNames[RtauCells_]);
+    setProperty
+    (
+        solidsMotion::stateKey(),
+        solidsMotion::sourceNames[motion_.motionSource()]
+    );
     setPreciseProperty("FBatches", FBatches_.state());
     setPreciseProperty("alphaBedBatches", alphaBedBatches_.state());
     setPreciseProperty

@@ -190,6 +190,7 @@ SourceFiles
 #include "cohesivePhaseFunctionObject.H"
 #include "batchMeans.H"
 #include "bedSampler.H"
+#include "solidsMotion.H"
 #include "RtauSource.H"
 #include "cohesiveFoamCompat.H"
 
@@ -260,8 +261,10 @@ private:
 
     // Private Data
 
+        //- How J = eps_s u_s is measured (entry solidsMotion)
+        solidsMotion motion_;
+
         //- Field names
-        word UName_;
         word pTensileName_;
         word pCompressiveName_;
 
