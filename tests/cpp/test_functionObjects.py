@@ -486,6 +486,70 @@ def test_regime_classes(
 
 
 @pytest.mark.parametrize(
+    ("motion", "speed", "lift", "expected"),
+    [
+        # no solids cross a face: at rest, a fixed tensile bed
+        ("", 0.0, 0.0, "stationary"),
+        ("flux", 0.0, 0.0, "stationary"),
+        # eps_s U: moving down at 0.1 m/s, so not at rest
+        ("velocity", 0.1, -0.1, "bubblingClustering"),
+    ],
+)
+def test_solids_motion_of_a_packed_bed(
+    site_foam: Runner,
+    meshed_bed: Path,
+    tmp_path: Path,
+    motion: str,
+    speed: float,
+    lift: float,
+    expected: str,
+) -> None:
+    """A packed bed whose U.particles points down while no solids cross a
+    face (the screening's (960, 10) bed: U -0.1 m/s, its centre of mass
+    still): solidsMotion flux (the default) measures the flux, velocity
+    eps_s U; bedStatistics and fluidizationRegime alike."""
+    case = clone(meshed_bed, tmp_path / "packed")
+    for t in ("1", "2"):
+        write_solids(case, t, 0.62, [0, 0, 0])
+        write_field(case, t, "U.particles", [0, -0.1, 0], "[0 1 -1 0 0 0 0]")
+        write_field(case, t, "Rtau.particles", 0.5)
+        write_field(case, t, "pTensile.particles", -5.0, "[1 -1 -2 0 0 0 0]")
+        write_field(case, t, "pCompressive.particles", 4.0, "[1 -1 -2 0 0 0 0]")
+    args = f"(solidsMotion={motion})" if motion else ""
+    post(site_foam, case, f"fluidizationRegime{args}")
+    row = last_row(out(case, f"fluidizationRegime{args}", "regime.dat"))
+    assert row["meanSolidsSpeed"] == pytest.approx(speed, rel=1e-12, abs=1e-15)
+    assert row["liftVelocity"] == pytest.approx(lift, rel=1e-12, abs=1e-15)
+    _, rows = read_dat(out(case, f"fluidizationRegime{args}", "regime.dat"))
+    assert [r[1] for r in rows] == [expected, expected]
+    post(site_foam, case, f"bedStatistics{args}")
+    row = last_row(out(case, f"bedStatistics{args}", "bedStatistics.dat"))
+    assert row["meanSolidsSpeed"] == pytest.approx(speed, rel=1e-12, abs=1e-15)
+
+
+def test_solids_flux_missing_on_saved_times(
+    site_foam: Runner, meshed_bed: Path, tmp_path: Path
+) -> None:
+    """solidsMotion flux on saved times without alphaPhi.particles: a fatal
+    error naming the entry, the field and the way out."""
+    case = clone(meshed_bed, tmp_path / "noflux")
+    write_field(case, "1", "alpha.particles", 0.5)
+    write_field(case, "1", "U.particles", [0, 0, 0], "[0 1 -1 0 0 0 0]")
+    proc = site_foam(
+        ["postProcess", "-func", "bedStatistics", "-noZero"],
+        cwd=case,
+        log="log.post",
+        check=False,
+    )
+    text = proc.stdout + proc.stderr
+    assert proc.returncode != 0
+    assert "Entry 'solidsMotion' = flux" in text, text[-2000:]
+    assert "alphaPhi.particles (entry alphaPhi)" in text
+    assert "Set solidsMotion velocity" in text
+    assert "writeSolidsFlux" in text
+
+
+@pytest.mark.parametrize(
     ("uniform", "width", "expected"),
     [
         # 3600 of the 6000 equal cells at eps_s 0.41, the rest at 0.55:
@@ -1395,6 +1459,7 @@ def fatal_configuration(
         ("fluidizationRegime", "FBubbling 1.5;", "FBubbling"),
         ("fluidizationRegime", "distributorPatches (bottom);", "distributorPatches"),
         ("fluidizationRegime", "FBubbleless 0.5;", "FBubbleless"),
+        ("fluidizationRegime", "solidsMotion fluxes;", "solidsMotion"),
         ("bedStatistics", "timeStart 1; timeEnd 0.5;", "timeStart"),
         ("bedStatistics", "nHeightBins 0;", "nHeightBins"),
         ("solidsVelocityVariance", "U Ubogus;", "U"),
@@ -1479,3 +1544,78 @@ def test_range_errors_state_the_enforced_bound(
     text = " ".join(text.split())
     assert f"system/controlDict.functions.{func}" in text, text[-2000:]
     assert valid in text, text[-2000:]
+
+
+def _internal(case: Path, time: str, name: str) -> np.ndarray:
+    from foamlib import FoamFile
+
+    value = FoamFile(case / time / name)["internalField"]
+    return np.asarray(value, dtype=float)
+
+
+@pytest.mark.slow
+def test_lift_velocity_is_the_centre_of_mass_velocity(
+    site_foam: Runner, meshed_bed: Path, tmp_path: Path
+) -> None:
+    """In a run, liftVelocity (solidsMotion flux) of one step is the rise of
+    the solids' centre of mass over that step, from the written eps_s:
+    sum(J . e_up V)/sum(eps_s V) with J from the face flux that moved
+    eps_s.  The stock bed settling from rest, cohesiveTwoPhaseEulerFoam,
+    fixed step, the last two steps written."""
+    case = clone(meshed_bed, tmp_path / "lift")
+    _cohesive_kinetic_theory(case)
+    dt, steps = 2e-4, 20
+    last = f"{steps * dt:.6g}"
+    regime = (
+        '    fluidizationRegime { #includeEtc "caseDicts/postProcessing/'
+        f'fluidizationRegime" timeStart {last}; tauShear Theta.particles;'
+        " tauYield nut.particles; }"
+    )
+    set_control(
+        case,
+        regime,
+        endTime=last,
+        deltaT=f"{dt:g}",
+        adjustTimeStep="no",
+        writeControl="timeStep",
+        writeInterval="1",
+        writePrecision="17",
+        timePrecision="12",
+        libs='("libcohesiveKineticTheoryModels.so")',
+    )
+    site_foam(["cohesiveTwoPhaseEulerFoam"], cwd=case, log="log.run")
+    site_foam(
+        ["postProcess", "-func", "writeCellCentres", "-time", "0"],
+        cwd=case,
+        log="log.centres",
+    )
+    site_foam(
+        ["postProcess", "-func", "writeCellVolumes", "-time", "0"],
+        cwd=case,
+        log="log.volumes",
+    )
+    y = _internal(case, "0", "C")[:, 1]
+    vol = _internal(case, "0", "V")
+    before = f"{(steps - 1) * dt:.6g}"
+
+    def centre(time: str) -> tuple[float, float]:
+        alpha_v = _internal(case, time, "alpha.particles") * vol
+        return float((alpha_v * y).sum() / alpha_v.sum()), float(alpha_v.sum())
+
+    (y0, m0), (y1, m1) = centre(before), centre(last)
+    rise = (y1 - y0) / dt
+    row = last_row(out(case, "fluidizationRegime", "regime.dat"))
+    assert row["time"] == pytest.approx(float(last))
+    # the bed moves: a comparison of something
+    assert abs(rise) > 1e-4, rise
+    # the solids' volume changes only by the gas's compressibility terms of
+    # the alpha equation (their share is m1/m0 - 1)
+    assert abs(m1 / m0 - 1) < 1e-6
+    # measured: 1.8e-4 relative (the flux reconstructed to the cells against
+    # the face sums of the update)
+    assert row["liftVelocity"] == pytest.approx(rise, rel=1e-3)
+    # eps_s U.particles tells another motion (measured: 9 % off)
+    u_y = _internal(case, last, "U.particles")[:, 1]
+    alpha = _internal(case, last, "alpha.particles")
+    by_velocity = float((alpha * u_y * vol).sum() / (alpha * vol).sum())
+    assert abs(by_velocity - rise) > 0.05 * abs(rise)

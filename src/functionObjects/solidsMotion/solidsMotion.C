@@ -116,8 +116,9 @@ Foam::functionObjects::solidsMotion::fluxDensity
             << " volume flux " << alphaPhiName_ << " (entry alphaPhi): it is"
             << " neither registered (a run) nor in time "
             << compat::timeName(fo.time()) << " (postProcess on saved times:"
-            << " cohesiveTwoPhaseEulerFoam writes it at every write time,"
-            << " other solvers do not).  Set solidsMotion velocity to measure"
+            << " cohesiveTwoPhaseEulerFoam writes it at every write time;"
+            << " with another solver add #includeFunc writeSolidsFlux to the"
+            << " run's functions).  Set solidsMotion velocity to measure"
             << " eps_s U." << fo.phaseName() << " instead (which reads a"
             << " motion into packed beds that the flux does not carry)"
             << exit(FatalError);
