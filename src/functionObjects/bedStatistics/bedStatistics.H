@@ -32,8 +32,12 @@ Description
 
     - the mean solids speed of the bed, solids-volume weighted:
 
-          meanSolidsSpeed = sum_t sum_bed(eps_s |u_s| V)
-                          / sum_t sum_bed(eps_s V);
+          meanSolidsSpeed = sum_t sum_bed(|J| V)
+                          / sum_t sum_bed(eps_s V),
+
+      J = eps_s u_s the solids' volume flux density (entry solidsMotion:
+      flux, the default, from alphaPhi.<phase>; or velocity, eps_s
+      U.<phase>; src/functionObjects/solidsMotion says why);
 
     - the bed ratio of tensile to compressive pressure
 

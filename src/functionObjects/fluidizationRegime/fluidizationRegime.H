@@ -61,7 +61,9 @@ Description
       no sum of squares minus square of sums);
     - alphaBed, alphaEmulsion: volume-weighted mean eps_s of the bed and of
       the emulsion (eps_s >= emulsionAlpha);
-    - meanSolidsSpeed: sum(eps_s |u_s| V)/sum(eps_s V) over the bed;
+    - meanSolidsSpeed: sum(|J| V)/sum(eps_s V) over the bed, with J =
+      eps_s u_s the solids' volume flux density (solidsMotion: from the
+      face flux alphaPhi.<phase> by default, or eps_s U.<phase>);
     - tensileCellFraction: fraction of (cell, sample) pairs with
       pTensile + pCompressive < 0 (0 when those fields do not exist);
     - bandFraction: the largest fraction of the bed's volume, pooled over
@@ -69,8 +71,10 @@ Description
       0.01 from 0; the study's bubble-less bed has about 80 % of its cells
       at eps_s 0.40 to 0.42);
     - liftVelocity: the upward velocity of the solids' centre of mass,
-      sum(eps_s (u_s . e_up) V)/sum(eps_s V) over every cell (e_up against
-      gravity, or entry upDirection).  Its time average is the rise of the
+      sum((J . e_up) V)/sum(eps_s V) over every cell (e_up against
+      gravity, or entry upDirection); with J from the face flux it is the
+      centre of mass's velocity whatever the packing (a test checks it
+      against the written eps_s of a run).  Its time average is the rise of the
       centre of mass over the window divided by its length: about 0 in any
       bed that stays on the distributor, the plug's speed in a bed that
       lifts off as one body (a cohesive bed on frictionless walls at
@@ -168,6 +172,8 @@ Usage
         // upDirection              (0 1 0); // default: -g
         RtauCells                   bed;    // bed or all: the cells F
                                             // samples
+        solidsMotion                flux;   // flux or velocity: J from
+                                            // alphaPhi.<phase> or eps_s U
         // Rtau, or tauShear + tauYield; U, pTensile, pCompressive
     }
     \endverbatim
