@@ -275,6 +275,18 @@ void Foam::RASModels::cohesiveKineticTheoryModel::solveTheta
                 ThetaEqn -= (K*ThetaSqrt)().internalField();
                 break;
             }
+            case dissipationTermType::boundedSource:
+            {
+                // The source, at most the work of the cohesive shear
+                // stress rho nu_coh 2 dev(D):D (nu_coh of this step's
+                // momentum equations, after the maxNut limit): in a bed
+                // that does not deform no bond is broken and none heats
+                ThetaEqn -=
+                (
+                    min(K*ThetaSqrt, (2.0*rho*nuCoh_)*(dev(D) && D))
+                )().internalField();
+                break;
+            }
             case dissipationTermType::off:
             {
                 break;

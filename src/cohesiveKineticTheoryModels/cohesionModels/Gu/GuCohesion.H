@@ -100,7 +100,8 @@ Usage
             shearStress     kinetic;  // kinetic | total  (diagnostic R_tau)
             scaleBulkViscosity off;   // scale Lun's bulk viscosity too
             cohesiveHeating off;      // cohesive shear stress heats Theta
-            dissipationTerm sink;     // alpha_coh,3 term: sink | source | off
+            dissipationTerm sink;     // alpha_coh,3 term: sink | source |
+                                      // boundedSource | off
             notes           { }       // anything: ignored (your notes)
         }
     \endverbatim

@@ -36,6 +36,7 @@ Foam::kineticTheoryModels::cohesionModel::dissipationTermTypeNames
 ({
     { dissipationTermType::sink, "sink" },
     { dissipationTermType::source, "source" },
+    { dissipationTermType::boundedSource, "boundedSource" },
     { dissipationTermType::off, "off" },
 });
 

@@ -77,12 +77,17 @@ public:
 
     //- What the alpha_coh,3 term does to the pseudo-thermal energy: a sink
     //  (Gu et al. as restated in docs/model.md, the default), a source (the
-    //  sign of a public implementation, blastFoam's cohesionModel/Gu) or
-    //  nothing; an unsettled reading (issue 13), hence a switch
+    //  sign of a public implementation, blastFoam's cohesionModel/Gu), the
+    //  source bounded by the work of the cohesive shear stress (a broken
+    //  bond cannot release more agitation than the work done to break it:
+    //  the unbounded source makes Theta ~ tau_y/(rho_s eps_s), which runs
+    //  away near jamming, docs/model-identification.md) or nothing; an
+    //  unsettled reading (issue 13), hence a switch
     enum class dissipationTermType
     {
         sink,
         source,
+        boundedSource,
         off
     };
 
