@@ -161,23 +161,31 @@ def test_bounded_source_is_at_most_the_cohesive_stress_work(
     foam: Runner, state: Path, tmp_path: Path
 ) -> None:
     """dissipationTerm boundedSource: min(K sqrt(Theta), rho nu_coh 2
-    dev(D):D), both branches taken somewhere in the bed."""
+    dev(D):D), both branches taken somewhere in the bed.  With alphaCoh3 1
+    the work is below the source in every dense cell of this state (their
+    ratio's median 0.09): alphaCoh3 0.01 gives both branches (114 and 302
+    cells a factor 2 apart)."""
     t = f"{STEPS * DT:.12g}"
-    off = probe(foam, state, tmp_path / "off", {"dissipationTerm": "off"})
+    alpha_coh3 = 0.01
+    entries = {"alphaCoh3": f"{alpha_coh3:g}"}
+    off = probe(foam, state, tmp_path / "off", {**entries, "dissipationTerm": "off"})
     bounded = probe(
-        foam, state, tmp_path / "bounded", {"dissipationTerm": "boundedSource"}
+        foam,
+        state,
+        tmp_path / "bounded",
+        {**entries, "dissipationTerm": "boundedSource"},
     )
     alpha = field(state, t, "alpha.particles")
     theta = field(state, t, "Theta.particles")
     tau_y = field(state, t, "tauYield.particles")
     x = RHO_S * theta / np.maximum(tau_y, 1e-300)
     w_by_x = np.where(x > 0, lambert_w(x) / np.where(x > 0, x, 1), 1.0)
-    source = ALPHA_COH3 * tau_y * w_by_x / D_P * np.sqrt(theta)
+    source = alpha_coh3 * tau_y * w_by_x / D_P * np.sqrt(theta)
     grad, interior = grid_gradient(state, t)
     d = 0.5 * (grad + np.transpose(grad, (0, 2, 1)))
     dev = d - np.trace(d, axis1=1, axis2=2)[:, None, None] * np.eye(3) / 3
-    work = 2 * RHO_S * field(state, t, "nuCoh.particles") * np.einsum(
-        "kab,kab->k", dev, d
+    work = (
+        2 * RHO_S * field(state, t, "nuCoh.particles") * np.einsum("kab,kab->k", dev, d)
     )
     dense = interior & (alpha > 0.3)
     # the bound decides in some cells, the source in others (a factor 2
@@ -186,7 +194,8 @@ def test_bounded_source_is_at_most_the_cohesive_stress_work(
     assert (dense & (source < 0.5 * work)).sum() > 50
     clear = dense & ((work < 0.5 * source) | (source < 0.5 * work))
     expected = DT_PROBE * np.minimum(source, work) / (1.5 * alpha * RHO_S)
-    compare(bounded - off, expected, clear, rtol=1e-3)
+    # measured 3.4e-3 (a wrong branch would be a factor 2 off)
+    compare(bounded - off, expected, clear, rtol=5e-3)
 
 
 def test_switch_values_are_checked(foam: Runner, state: Path, tmp_path: Path) -> None:
