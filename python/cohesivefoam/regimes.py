@@ -208,22 +208,28 @@ def classify(
         "tensileCellFraction",
         e.tensileCellFraction,
         t.tensileFractionStationary,
-        ": stationary not tested",
     )
     channelled, why_channel = _at_least(
         "channelFraction", e.channelFraction, t.channelFractionMin
     )
     fixed, why_fixed = _at_least("alphaBed", e.alphaBed, t.alphaFixedBed)
     bed = e.alphaBed
-    if tension and at_rest and (channelled or fixed):
+    # held by cohesion: tension-dominated, or yield-dominated throughout (a
+    # packed bed above eps_c, whose force-chain pressure is positive)
+    yielded = F >= t.FBubbleless
+    held = tension or yielded
+    why_held = (
+        why_tension if tension or not yielded else f"F = {F:.4g} >= {t.FBubbleless:g}"
+    )
+    if held and at_rest and (channelled or fixed):
         return Classification(
             "stationary",
-            [why_lift, why_tension, why_rest, why_channel if channelled else why_fixed],
+            [why_lift, why_held, why_rest, why_channel if channelled else why_fixed],
         )
 
-    reasons = [why_lift, why_tension]
-    if tension and at_rest:
-        # still and tensile, but neither channelled nor a fixed bed
+    reasons = [why_lift, why_held]
+    if held and at_rest:
+        # still and held, but neither channelled nor a fixed bed
         reasons.append(why_channel)
     if F >= t.FBubbleless:
         diff = (

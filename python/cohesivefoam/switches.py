@@ -109,7 +109,7 @@ KNOWN: dict[str, Switch] = {
     s.name: s
     for s in (
         _gu("cohesiveHeating", "off", "on"),
-        _gu("dissipationTerm", "sink", "source", "off"),
+        _gu("dissipationTerm", "sink", "source", "boundedSource", "off"),
         _gu("yieldStressLimit", "held", "capped"),
         _gu("jammingLimit", "capped", "unlimited"),
         _gu("scaleBulkViscosity", "off", "on"),

@@ -444,8 +444,11 @@ def test_bed_statistics_and_regime(site_foam: Runner, synthetic: Path) -> None:
         # not expanded (eps_s >= alphaFixedBed 0.5), a fixed bed: stationary
         (0.5, [0, 0, 0], -5.0, 0.41, "bubblelessExpansion"),
         (0.5, [0, 0, 0], -5.0, 0.55, "stationary"),
-        # still and not expanded, but not tensile: not bubble-less either
-        (0.5, [0, 0, 0], -1.0, 0.55, "bubblingClustering"),
+        # still and not expanded, not tensile but yield-dominated (F = 1):
+        # held by cohesion, stationary (the packed beds of the screening)
+        (0.5, [0, 0, 0], -1.0, 0.55, "stationary"),
+        # the same bed with R_tau > 1: not held, not bubble-less either
+        (3.0, [0, 0, 0], -1.0, 0.55, "bubbling"),
         # moving sideways: the bed stays, it is not at rest
         (0.5, [0.5, 0, 0], -1.0, 0.41, "bubblingClustering"),
         (3.0, [0.5, 0, 0], -1.0, 0.41, "bubbling"),
@@ -613,6 +616,10 @@ def test_band_fraction_decides_uniformity(
         (4800, 2999, 0.5, "bubblingClustering"),
         # the same tensile bed just under alphaFixedBed: expanded, no channel
         (4800, 3000, 0.49, "bubblingClustering"),
+        # not tensile but yield-dominated (F at FBubbleless) in that fixed
+        # bed: held by cohesion, stationary; one cell under, not held
+        (5880, 0, 0.5, "stationary"),
+        (5879, 0, 0.5, "bubblingClustering"),
     ],
 )
 def test_regime_thresholds_are_inclusive(

@@ -77,13 +77,23 @@ def test_classifier_thresholds_are_the_function_object_entries() -> None:
 
 
 def test_classifier_tensile_fraction_threshold() -> None:
-    # a still bed channelled in exactly channelFractionMin of the samples
-    base = {"F_Rtau_lt_1": 1.0, "channelFraction": T.channelFractionMin, **UNIFORM}
+    # a still bed channelled in exactly channelFractionMin of the samples,
+    # F just under FBubbleless (else the yield alone holds it: below)
+    base = {
+        "F_Rtau_lt_1": down(T.FBubbleless),
+        "channelFraction": T.channelFractionMin,
+        **UNIFORM,
+    }
     tf = T.tensileFractionStationary
     at = classify(Evidence(tensileCellFraction=tf, **base))
     below = classify(Evidence(tensileCellFraction=down(tf), **base))
     assert at.regime == "stationary"
-    assert below.regime == "bubblelessExpansion"
+    assert below.regime == "bubblingClustering"
+    # not tensile, but yield-dominated (F at FBubbleless): held, stationary
+    yielded = dict(base, F_Rtau_lt_1=T.FBubbleless)
+    held = classify(Evidence(tensileCellFraction=0.0, **yielded))
+    assert held.regime == "stationary", held.reasons
+    assert f"F = {T.FBubbleless:.4g} >= {T.FBubbleless:g}" in held.reasons
     # tension in a moving bed is not a stationary bed; F decides then
     moving = dict(base, meanSolidsSpeed=up(T.speedMax))
     assert classify(Evidence(tensileCellFraction=1.0, **moving)).regime == (
@@ -96,7 +106,7 @@ def test_classifier_tensile_fraction_threshold() -> None:
     assert classify(Evidence(tensileCellFraction=tf, **low_f)).regime == ("stationary")
     # not measured (bedStatistics.dat has no such column): not stationary
     unknown = classify(Evidence(**still))
-    assert unknown.regime == "bubblelessExpansion"
+    assert unknown.regime == "bubblingClustering"
     assert any("tensileCellFraction not measured" in r for r in unknown.reasons)
 
 
@@ -118,8 +128,11 @@ def test_classifier_stationary_needs_a_channel_or_a_fixed_bed() -> None:
     assert regime(channelFraction=0.0, **uniform_at) == "stationary"
     below = {"alphaBed": down(fixed), "alphaEmulsion": down(fixed)}
     assert regime(channelFraction=0.0, **below) == "bubblelessExpansion"
-    # not tensile: a still bed at alphaFixedBed is not bubble-less either
-    assert regime(tensileCellFraction=0.0, **uniform_at) == "bubblingClustering"
+    # not tensile but yield-dominated (F = 1): held by cohesion all the same
+    assert regime(tensileCellFraction=0.0, **uniform_at) == "stationary"
+    # neither: a still bed at alphaFixedBed is not bubble-less either
+    neither = {"tensileCellFraction": 0.0, "F_Rtau_lt_1": down(T.FBubbleless)}
+    assert regime(**neither, **uniform_at) == "bubblingClustering"
     # the channel not measured (no regime.dat): only a fixed bed decides
     unknown = classify(Evidence(**still))
     assert unknown.regime == "bubblelessExpansion"

@@ -112,6 +112,31 @@ def test_points_round_trip_through_the_manifest() -> None:
     assert Point.from_dict(data) == point
 
 
+@pytest.mark.parametrize(
+    ("name", "source", "table"),
+    [
+        (
+            "dissipationTerm",
+            "cohesionModel/cohesionModel.C",
+            "dissipationTermTypeNames",
+        ),
+        ("shearStress", "cohesionModel/cohesionModel.C", "shearStressTypeNames"),
+        ("jammingLimit", "Gu/GuCohesion.C", "jammingLimitTypeNames"),
+        ("yieldStressLimit", "Gu/GuCohesion.C", "yieldStressLimitTypeNames"),
+    ],
+)
+def test_switch_values_are_the_models(name: str, source: str, table: str) -> None:
+    """A known switch offers the words of the C++ selection table, all of
+    them: a reading added to the model is a reading the study can sweep."""
+    path = TOP / "src/cohesiveKineticTheoryModels/cohesionModels" / source
+    text = path.read_text()
+    start = text.index(f"::{table}\n")
+    body = text[start : text.index("});", start)]
+    words = re.findall(r'\{\s*\w+::\w+,\s*"(\w+)"\s*\}', body)
+    assert words, table
+    assert sorted(switches.KNOWN[name].choices) == sorted(words)
+
+
 def test_drag_laws_are_the_tutorials() -> None:
     text = (TOP / "tutorials/cohesiveFluidisedBed/common/RunFunctions").read_text()
     match = re.search(r'^dragLaws="([^"]*)"', text, re.MULTILINE)

@@ -101,9 +101,14 @@ Foam::functionObjects::fluidizationRegime::classify
         return regime::liftedPlug;
     }
 
+    // Held by cohesion: tension-dominated, or yield-dominated throughout
+    // (a packed bed above eps_c, whose force-chain pressure is positive)
     if
     (
-        e.tensileCellFraction >= tensileFractionStationary_
+        (
+            e.tensileCellFraction >= tensileFractionStationary_
+         || e.F >= FBubbleless_
+        )
      && e.meanSolidsSpeed <= speedMax_
      && (
             e.channelFraction >= channelFractionMin_

@@ -91,7 +91,8 @@ Description
     Decision rule, applied in this order to the running values:
 
     0. liftedPlug           if liftVelocity >= liftVelocityMax;
-    1. stationary           if tensileCellFraction >= tensileFractionStationary
+    1. stationary           if (tensileCellFraction >= tensileFractionStationary
+                                or F >= FBubbleless)
                             and meanSolidsSpeed <= speedMax
                             and (channelFraction >= channelFractionMin
                                  or alphaBed >= alphaFixedBed);
@@ -123,7 +124,12 @@ Description
     theory's alphaMinFriction, above which the solids keep enduring
     contacts: the packed (3840, 0.3) bed of the source reading, 0.569,
     against 0.37 to 0.38 for the still expanded (3840, 0.01) beds); a
-    bubble-less bed is expanded.
+    bubble-less bed is expanded.  Cohesion holds such a bed when it is
+    tension-dominated (p_s < 0) or yield-dominated in practically every
+    cell (F >= FBubbleless, the study's "one large agglomerate"): above
+    eps_c the capped tensile pressure leaves the force-chain pressure
+    positive, and the packed (960, 10) and (3840, 10) beds, at rest by
+    the flux (0.0007 and 0.0003 m/s), had 3 % tensile cells and F = 1.
 
     Every comparison is inclusive: a value exactly at a threshold meets
     the criterion that threshold bounds (F = FBubbling is
