@@ -65,7 +65,7 @@ def test_known_switches_check_their_values() -> None:
     spec = switches.parse_switch("specularity=0.5,1e-3,0.5")
     assert [s.value for s in spec] == [0.5, 1e-3]  # numbers, duplicates dropped
     for bad, words in (
-        ("dissipationTerm=sinks", ["'sinks'", "sink, source, off"]),
+        ("dissipationTerm=sinks", ["'sinks'", "sink, source, boundedSource, off"]),
         ("specularity=2", ["'2'", "[0, 1]"]),
         ("specularity=nan", ["'nan'"]),
         ("dragModel=Syamlal", ["SyamlalOBrien", "GidaspowErgunWenYu"]),
@@ -214,7 +214,10 @@ def test_a_switch_study_sets_every_points_entries(
 @pytest.mark.parametrize(
     ("args", "words"),
     [
-        (["--switch", "dissipationTerm=sinks"], ["sinks", "sink, source, off"]),
+        (
+            ["--switch", "dissipationTerm=sinks"],
+            ["sinks", "sink, source, boundedSource, off"],
+        ),
         (["--switch", "specularity=-1"], ["specularity", "[0, 1]"]),
         (["--switch", "nothing=1"], ["unknown switch 'nothing'"]),
         (
