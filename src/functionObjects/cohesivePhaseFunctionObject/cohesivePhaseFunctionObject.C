@@ -25,6 +25,24 @@ Foam::word Foam::functionObjects::cohesivePhaseFunctionObject::fieldName
 }
 
 
+Foam::IOobject
+Foam::functionObjects::cohesivePhaseFunctionObject::savedFieldIO
+(
+    const word& name
+) const
+{
+    return IOobject
+    (
+        name,
+        compat::timeName(time()),
+        mesh_,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+}
+
+
 Foam::tmp<Foam::surfaceScalarField>
 Foam::functionObjects::cohesivePhaseFunctionObject::getFlux
 (
@@ -41,15 +59,7 @@ Foam::functionObjects::cohesivePhaseFunctionObject::getFlux
 
     // postProcess on saved times: the whole field (its boundary values
     // are fluxes too, and a face field's patches are basic types)
-    IOobject io
-    (
-        name,
-        compat::timeName(time()),
-        mesh_,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        false
-    );
+    IOobject io(savedFieldIO(name));
 
     if
     (

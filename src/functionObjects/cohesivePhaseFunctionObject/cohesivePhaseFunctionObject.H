@@ -244,6 +244,10 @@ protected:
         //- Write a state field with 17 significant digits
         void writeStateField(const regIOobject& field) const;
 
+        //- The IOobject of field \p name in the current time directory,
+        //  to be read, unregistered (postProcess on saved times)
+        IOobject savedFieldIO(const word& name) const;
+
         //- Unit vector against gravity (from g, or entry \c upDirection)
         vector upDirection() const;
 

@@ -27,15 +27,7 @@ bool Foam::functionObjects::cohesivePhaseFunctionObject::foundField
         return true;
     }
 
-    IOobject io
-    (
-        name,
-        compat::timeName(time()),
-        mesh_,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        false
-    );
+    IOobject io(savedFieldIO(name));
 
     return returnReduce(compat::typeHeaderOk<VolFieldType>(io), andOp<bool>());
 }
@@ -66,15 +58,7 @@ Foam::functionObjects::cohesivePhaseFunctionObject::getField
     }
 
     // Not in the registry: read the internal field of the time directory
-    IOobject io
-    (
-        name,
-        compat::timeName(time()),
-        mesh_,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        false
-    );
+    IOobject io(savedFieldIO(name));
 
     if (returnReduce(compat::typeHeaderOk<VolFieldType>(io), andOp<bool>()))
     {
@@ -116,15 +100,7 @@ Foam::functionObjects::cohesivePhaseFunctionObject::newStateField
 {
     typedef GeometricField<Type, fvPatchField, volMesh> VolFieldType;
 
-    IOobject io
-    (
-        this->name() + ":" + name,
-        compat::timeName(time()),
-        mesh_,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        false
-    );
+    IOobject io(savedFieldIO(this->name() + ":" + name));
 
     if
     (
