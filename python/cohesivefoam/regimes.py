@@ -76,28 +76,43 @@ class Thresholds:
     alphaFixedBed: float = 0.5
     alphaMin: float = 0.05
 
-    #: valid range of each threshold, inclusive, as the function object
-    #: enforces it (FBubbleless is at least FBubbling, checked apart)
-    RANGES: ClassVar[dict[str, tuple[float, float]]] = {
-        "FBubbling": (0.0, 1.0),
-        "FBubbleless": (0.0, 1.0),
-        "bandWidth": (BIN_WIDTH, 1.0),
-        "bandFractionMin": (0.0, 1.0),
-        "alphaSpreadMax": (0.0, 1.0),
-        "alphaDifferenceMax": (0.0, 1.0),
-        "speedMax": (0.0, math.inf),
-        "tensileFractionStationary": (0.0, 1.0),
-        "liftVelocityMax": (0.0, math.inf),
-        "channelFractionMin": (0.0, 1.0),
-        "alphaFixedBed": (0.0, 1.0),
-        "alphaMin": (0.0, 1.0),
+    #: valid range of each threshold, each end open or closed, as the
+    #: function object enforces it (FBubbleless >= FBubbling: checked apart)
+    RANGES: ClassVar[dict[str, tuple[float, bool, float, bool]]] = {
+        # name: (lower, lower open?, upper, upper open?); an infinite upper
+        # end means "finite"
+        "FBubbling": (0.0, False, 1.0, False),
+        "FBubbleless": (0.0, False, 1.0, False),
+        "bandWidth": (BIN_WIDTH, False, 1.0, False),
+        "bandFractionMin": (0.0, False, 1.0, False),
+        "alphaSpreadMax": (0.0, False, 1.0, False),
+        "alphaDifferenceMax": (0.0, False, 1.0, False),
+        "speedMax": (0.0, False, math.inf, True),
+        "tensileFractionStationary": (0.0, False, 1.0, False),
+        "liftVelocityMax": (0.0, True, math.inf, True),
+        "channelFractionMin": (0.0, False, 1.0, False),
+        "alphaFixedBed": (0.0, True, 1.0, False),
+        "alphaMin": (0.0, False, 1.0, True),
     }
 
+    @staticmethod
+    def describe(name: str, lo: float, lo_open: bool, hi: float, hi_open: bool) -> str:
+        """The valid range in the C++ wording (strictEntries::bounds)."""
+        lower = f"{name} {'>' if lo_open else '>='} {lo:g}"
+        if math.isinf(hi):
+            return f"{lower} and finite"
+        return f"{lower} and {name} {'<' if hi_open else '<='} {hi:g}"
+
     def __post_init__(self) -> None:
-        for name, (lo, hi) in self.RANGES.items():
+        for name, (lo, lo_open, hi, hi_open) in self.RANGES.items():
             value = getattr(self, name)
-            if not (math.isfinite(value) and lo <= value <= hi):
-                bound = f"[{lo:g}, {hi:g}]" if math.isfinite(hi) else f">= {lo:g}"
+            inside = (
+                math.isfinite(value)
+                and (value > lo if lo_open else value >= lo)
+                and (value < hi if hi_open else value <= hi)
+            )
+            if not inside:
+                bound = self.describe(name, lo, lo_open, hi, hi_open)
                 raise ThresholdError(
                     name, f"{name} = {value:g} is out of range: valid is {bound}"
                 )
@@ -108,22 +123,6 @@ class Thresholds:
                 f"bandWidth = {self.bandWidth:g} is not a whole number of eps_s "
                 f"bins: valid is a multiple of {BIN_WIDTH:g}, "
                 f"{BIN_WIDTH:g} <= bandWidth <= 1",
-            )
-        if self.liftVelocityMax <= 0.0:
-            raise ThresholdError(
-                "liftVelocityMax",
-                f"liftVelocityMax = {self.liftVelocityMax:g} is out of range: "
-                "valid is liftVelocityMax > 0 and finite",
-            )
-        if self.alphaFixedBed <= 0.0:
-            raise ThresholdError(
-                "alphaFixedBed",
-                f"alphaFixedBed = {self.alphaFixedBed:g} is out of range: "
-                "valid is alphaFixedBed > 0 and alphaFixedBed <= 1",
-            )
-        if self.alphaMin >= 1.0:
-            raise ThresholdError(
-                "alphaMin", f"alphaMin = {self.alphaMin:g}: valid is [0, 1)"
             )
         if self.FBubbleless < self.FBubbling:
             raise ThresholdError(

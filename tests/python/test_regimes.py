@@ -5,6 +5,7 @@ spread, the fraction from a series)."""
 
 from __future__ import annotations
 
+import math
 import re
 
 import numpy as np
@@ -209,8 +210,32 @@ def test_classifier_lifted_plug_comes_first() -> None:
     assert any("liftedPlug not tested" in r for r in none.reasons)
     with pytest.raises(regimes.ThresholdError, match="liftVelocityMax > 0"):
         Thresholds(liftVelocityMax=0.0)
+    Thresholds(liftVelocityMax=1e-300)  # the open end: anything above it
+    with pytest.raises(regimes.ThresholdError, match="and finite"):
+        Thresholds(liftVelocityMax=math.inf)
     with pytest.raises(regimes.ThresholdError, match="whole number of eps_s bins"):
         Thresholds(bandWidth=0.025)
+
+
+@pytest.mark.parametrize(
+    ("name", "bad", "good", "valid"),
+    [
+        # open at 0, closed at 1, as the function object's (0, 1]
+        ("alphaFixedBed", 0.0, 1.0, "alphaFixedBed > 0 and alphaFixedBed <= 1"),
+        # closed at 0, open at 1: [0, 1)
+        ("alphaMin", 1.0, 0.0, "alphaMin >= 0 and alphaMin < 1"),
+        ("tensileFractionStationary", 1.5, 1.0, "<= 1"),
+    ],
+)
+def test_threshold_ends_open_or_closed(
+    name: str, bad: float, good: float, valid: str
+) -> None:
+    """Each end of a threshold's range is checked as the function object
+    checks it, and the error says the range in the C++ wording."""
+    Thresholds(**{name: good})
+    with pytest.raises(regimes.ThresholdError, match=re.escape(valid)) as err:
+        Thresholds(**{name: bad})
+    assert err.value.name == name
 
 
 def test_band_fraction_of_a_histogram() -> None:
