@@ -325,7 +325,14 @@ def link_template_siblings(template: Path, study_dir: Path) -> list[Path]:
         dst = study_dir / name
         if src.is_dir() and src.resolve() != template.resolve() and not dst.exists():
             study_dir.mkdir(parents=True, exist_ok=True)
-            dst.symlink_to(src.resolve(), target_is_directory=True)
+            try:
+                dst.symlink_to(src.resolve(), target_is_directory=True)
+            except FileExistsError:
+                # points are prepared in threads: another one linked it
+                # between the check and here; a link elsewhere is an error
+                if not (dst.is_symlink() and dst.resolve() == src.resolve()):
+                    raise
+                continue
             linked.append(dst)
     return linked
 

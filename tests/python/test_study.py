@@ -279,3 +279,40 @@ def test_result_files_respect_the_umask(tmp_path: Path) -> None:
         study_dir / "NBo48_aCoh0.01_u5" / study.DONE_MARKER,
     ):
         assert path.stat().st_mode & 0o777 == 0o644, path
+
+
+def test_template_siblings_linked_by_two_points_at_once(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Points are prepared in threads: when another point links ../common
+    between this one's check and its link, that is not a failure (it was,
+    in a study of this session: "File exists" at setup); a link to another
+    directory still is."""
+    tutorials = tmp_path / "tutorials"
+    template = tutorials / "bed"
+    (tutorials / "common").mkdir(parents=True)
+    template.mkdir()
+    (template / "Allrun").write_text(". ../common/RunFunctions\n")
+    study_dir = tmp_path / "regimeMap"
+    original = Path.symlink_to
+
+    def other_point_first(self: Path, target: str | Path, **kw: bool) -> None:
+        original(self, target, **kw)  # the other thread's link
+        original(self, target, **kw)  # this thread's: FileExistsError
+
+    monkeypatch.setattr(Path, "symlink_to", other_point_first)
+    assert study.link_template_siblings(template, study_dir) == []
+    monkeypatch.undo()
+    assert (study_dir / "common").resolve() == (tutorials / "common").resolve()
+
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    (study_dir / "common").unlink()
+
+    def stranger_first(self: Path, target: str | Path, **kw: bool) -> None:
+        original(self, elsewhere, **kw)
+        original(self, target, **kw)
+
+    monkeypatch.setattr(Path, "symlink_to", stranger_first)
+    with pytest.raises(FileExistsError):
+        study.link_template_siblings(template, study_dir)
