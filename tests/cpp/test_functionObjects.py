@@ -17,6 +17,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from foamlib import FoamFile
+from test_solver import field
 
 from conftest import FOAM_ENV, STOCK_TUTORIALS, TOP, Runner, copy_case
 
@@ -114,16 +116,6 @@ def write_field(
     )
 
 
-def _foam_list(path: Path) -> list[str]:
-    """The entries of an ascii polyMesh list file, one string each."""
-    text = path.read_text()
-    body = text[text.index("}", text.index("FoamFile")) + 1 :]
-    m = re.search(r"^\s*(\d+)\s*\n\s*\(", body, flags=re.M)
-    assert m, path
-    lines = body[m.end() :].splitlines()
-    return [ln.strip() for ln in lines if ln.strip()][: int(m.group(1))]
-
-
 def face_geometry(case: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Area vectors S_f, owners and neighbours (internal faces) of the mesh."""
     mesh = case / "constant/polyMesh"
@@ -139,16 +131,14 @@ def _face_geometry(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """face_geometry of the mesh whose files hash to digest (parsed once:
     every clone of the stock bed has the same mesh)."""
-    points = np.array(
-        [[float(x) for x in p.strip("()").split()] for p in _foam_list(mesh / "points")]
-    )
+    points = np.asarray(FoamFile(mesh / "points")[None], dtype=float)
     sf = []
-    for face in _foam_list(mesh / "faces"):
-        loop = points[[int(v) for v in face[face.index("(") + 1 : -1].split()]]
+    for face in FoamFile(mesh / "faces")[None]:
+        loop = points[np.asarray(face, dtype=int)]
         # the polygon's area vector: half the sum of the edge cross products
         sf.append(0.5 * np.cross(loop, np.roll(loop, -1, axis=0)).sum(axis=0))
-    owner = np.array([int(v) for v in _foam_list(mesh / "owner")])
-    neighbour = np.array([int(v) for v in _foam_list(mesh / "neighbour")])
+    owner = np.asarray(FoamFile(mesh / "owner")[None], dtype=int)
+    neighbour = np.asarray(FoamFile(mesh / "neighbour")[None], dtype=int)
     return np.array(sf), owner, neighbour
 
 
@@ -1553,13 +1543,6 @@ def test_range_errors_state_the_enforced_bound(
     assert valid in text, text[-2000:]
 
 
-def _internal(case: Path, time: str, name: str) -> np.ndarray:
-    from foamlib import FoamFile
-
-    value = FoamFile(case / time / name)["internalField"]
-    return np.asarray(value, dtype=float)
-
-
 @pytest.mark.slow
 def test_lift_velocity_is_the_centre_of_mass_velocity(
     site_foam: Runner, meshed_bed: Path, tmp_path: Path
@@ -1601,12 +1584,12 @@ def test_lift_velocity_is_the_centre_of_mass_velocity(
         cwd=case,
         log="log.volumes",
     )
-    y = _internal(case, "0", "C")[:, 1]
-    vol = _internal(case, "0", "V")
+    y = field(case, "0", "C")[:, 1]
+    vol = field(case, "0", "V")
     before = f"{(steps - 1) * dt:.6g}"
 
     def centre(time: str) -> tuple[float, float]:
-        alpha_v = _internal(case, time, "alpha.particles") * vol
+        alpha_v = field(case, time, "alpha.particles") * vol
         return float((alpha_v * y).sum() / alpha_v.sum()), float(alpha_v.sum())
 
     (y0, m0), (y1, m1) = centre(before), centre(last)
@@ -1622,7 +1605,7 @@ def test_lift_velocity_is_the_centre_of_mass_velocity(
     # the face sums of the update)
     assert row["liftVelocity"] == pytest.approx(rise, rel=1e-3)
     # eps_s U.particles tells another motion (measured: 9 % off)
-    u_y = _internal(case, last, "U.particles")[:, 1]
-    alpha = _internal(case, last, "alpha.particles")
+    u_y = field(case, last, "U.particles")[:, 1]
+    alpha = field(case, last, "alpha.particles")
     by_velocity = float((alpha * u_y * vol).sum() / (alpha * vol).sum())
     assert abs(by_velocity - rise) > 0.05 * abs(rise)
