@@ -998,6 +998,11 @@ STATE_KEYS = [
 ]
 
 
+# The .dat columns measured from the solids' flux (solidsMotion flux): a
+# restart moves them by the alpha solver's tolerance, more than the others
+MOTION_COLUMNS = ("meanSolidsSpeed", "liftVelocity")
+
+
 def state_numbers(case: Path, time: str) -> dict[str, np.ndarray]:
     """The STATE_KEYS entries of the state, named <object>[.<sub>].<key>."""
     text = (
@@ -1122,7 +1127,7 @@ def test_restart_continuity(
         assert ra.keys() == rb.keys()
         for key in ra:
             # the flux-measured speed: as its sums above
-            rel = 1e-6 if key == "meanSolidsSpeed" else 1e-7
+            rel = 1e-6 if key.startswith(MOTION_COLUMNS) else 1e-7
             assert rb[key] == pytest.approx(ra[key], rel=rel, abs=1e-15), (
                 func,
                 key,
@@ -1159,7 +1164,7 @@ def test_restart_continuity(
         ra = last_row(out(full, func, DAT_FILES[func][0]))
         rb = last_row(out(legacy, func, DAT_FILES[func][0], start="0.005"))
         for key in keys:
-            rel = 1e-6 if key == "meanSolidsSpeed" else 1e-7  # as above
+            rel = 1e-6 if key.startswith(MOTION_COLUMNS) else 1e-7  # as above
             assert rb[key] == pytest.approx(ra[key], rel=rel, abs=1e-15), (
                 func,
                 key,
@@ -1291,7 +1296,7 @@ def test_state_stored_at_every_case_write(
         ra = last_row(out(full, func, DAT_FILES[func][0]))
         rb = last_row(out(halves, func, DAT_FILES[func][0], start="0.006"))
         for key in ra:
-            moving = key.startswith(("meanSolidsSpeed", "liftVelocity"))
+            moving = key.startswith(MOTION_COLUMNS)
             rel = (1e-3 if key.endswith("_drift") else 1e-4) if moving else 1e-5
             assert rb[key] == pytest.approx(ra[key], rel=rel, abs=1e-15), (
                 func,
