@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "divergenceGuard.H"
+#include "restartStateWriter.H"
 #ifdef COHESIVEFOAM_ESI
     #include "twoPhaseSystem.H"
 #else
@@ -168,13 +169,43 @@ Foam::string Foam::divergenceGuard::writeLastGood()
         f.write();
     }
 
+    // ... the statistics objects' state fields and snapshots (written by
+    // each object after its sample of a write time, not by the case's
+    // write; their state in memory is the last good step's), in the run's
+    // order of the objects, which is the order of a normal write ...
+    label nStateWriters = 0;
+    const functionObjectList& functions = runTime.functionObjects();
+    forAll(functions, i)
+    {
+        const word handle
+        (
+            functionObjects::restartStateWriter::objectName
+            (
+                functions[i].name()
+            )
+        );
+        if (mesh_.foundObject<regIOobject>(handle))
+        {
+            mesh_.lookupObject<regIOobject>(handle).write();
+            ++nStateWriters;
+        }
+    }
+
     // ... and the time's state
     const string timeState(writeTimeState(runTime));
 
+    const string statistics
+    (
+        nStateWriters == 0
+      ? ""
+      : ", with the state of " + Foam::name(nStateWriters)
+      + " statistics objects"
+    );
+
     return
         "the last good time step " + lastGoodName_ + " is written (complete:"
-        " fields" + timeState + "; restart from it with startFrom"
-        " latestTime)";
+        " fields" + timeState + statistics + "; restart from it with"
+        " startFrom latestTime)";
 }
 
 

@@ -34,10 +34,13 @@ Description
     guard keeps a copy of every field a write would write (each AUTO_WRITE
     field of the mesh, with its boundary conditions; on v1912 also Ur, which
     the stock write.H derives at a write) and the time's state; on a failure
-    it writes these under the previous time's name with uniform/time (and,
-    on v1912, the function objects' state, uniform/functionObjects), so that
-    the time holds what a normal write holds and is restartable (startFrom
-    latestTime continues from it).  When the previous step was itself a
+    it writes these under the previous time's name with uniform/time, the
+    state of the statistics function objects (their state fields and
+    snapshots, through each object's restartStateWriter, and their entries
+    of uniform/functionObjects; on v1912 that file holds every function
+    object's state), so that the time holds what a normal write holds and
+    is restartable (startFrom latestTime continues from it, and the
+    statistics continue as if the run had been written there).  When the previous step was itself a
     write time, or the start time, it is on disk already and nothing is
     written.  Nothing written before is touched, and the broken step is
     never written.  The copy costs one set of the written fields in memory

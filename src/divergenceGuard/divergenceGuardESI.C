@@ -90,9 +90,12 @@ Foam::string Foam::divergenceGuard::writeTimeState(Time& runTime) const
     );
 
     // ... and the function objects' state, which is that of the end of the
-    // last good step (they execute between time steps)
+    // last good step (they execute between time steps), at the 16 digits
+    // of v1912's functionObjectList::execute(), which writes it at a write
+    // time: the same file as a normal write
     IOdictionary& state =
         const_cast<IOdictionary&>(runTime.functionObjects().stateDict());
+    const unsigned int oldPrecision = IOstream::defaultPrecision(16);
     state.regIOobject::writeObject
     (
         IOstream::ASCII,
@@ -100,6 +103,7 @@ Foam::string Foam::divergenceGuard::writeTimeState(Time& runTime) const
         runTime.writeCompression(),
         true
     );
+    IOstream::defaultPrecision(oldPrecision);
 
     return ", uniform/time and the function objects' state";
 }

@@ -530,18 +530,20 @@ def test_divergence_guard_writes_the_last_good_time(
     """A fixed step of 5e-4 s (12 to 50 times what the bed takes): alpha.particles
     leaves [0, alphaMax + 1e-2] after a few steps.  The run exits non-zero
     naming the field, after writing the previous step; that time holds the
-    files of a normal write of it byte for byte, the broken step is not
-    written, and the run restarts from it."""
+    files of a normal write of it byte for byte, the statistics objects'
+    state fields and state file included (before: without them, so the
+    test ran without the objects), the broken step is not written, and
+    the run and its statistics restart from it."""
     dt = 5e-4
     controls = {"adjustTimeStep": "no", "deltaT": f"{dt:g}"}
-    # without the function objects: on OpenFOAM-12 the guard's last good
-    # time holds the solver's fields, not the fields the objects write
-    case = tutorial(tmp_path / "diverge", statistics=False, **controls)
-    allrun(case, "-endTime", "0.05", "-writeInterval", "0.01", check=False)
+    statistics = ("-averageStart", "0")
+    case = tutorial(tmp_path / "diverge", **controls)
+    allrun(case, "-endTime", "0.05", "-writeInterval", "0.01", *statistics, check=False)
     log = (case / "log.foamRun").read_text()
     assert "Divergence: alpha.particles" in log, log[-3000:]
     assert "divergenceGuard: field alpha.particles" in log and " in cell " in log
     assert "is written (complete" in log
+    assert "with the state of 6 statistics objects" in log
     last = log.split("writing the last good time step ")[1].split()[0]
     steps = round(float(last) / dt)
     assert steps >= 2
@@ -549,10 +551,12 @@ def test_divergence_guard_writes_the_last_good_time(
     times = sorted(d.name for d in case.iterdir() if re.fullmatch(r"[\d.e+-]+", d.name))
     assert times == ["0", last]
 
-    reference = tutorial(tmp_path / "reference", statistics=False, **controls)
-    allrun(reference, "-endTime", last, "-writeInterval", last)
+    reference = tutorial(tmp_path / "reference", **controls)
+    allrun(reference, "-endTime", last, "-writeInterval", last, *statistics)
     expected = written_files(reference / last)
     assert "uniform/time" in expected and "alpha.particles" in expected
+    assert "bedStatistics:alphaMean" in expected
+    assert "uniform/functionObjects/functionObjectProperties" in expected
     assert written_files(case / last) == expected
     match, mismatch, errors = filecmp.cmpfiles(
         reference / last, case / last, sorted(expected), shallow=False
@@ -570,16 +574,20 @@ def test_divergence_guard_writes_the_last_good_time(
         (case / "system/runOptions").read_text()
         + f"endTime {float(last) + 1e-5:.12g}; writeInterval 1e-5;\n"
     )
+    # the statistics' templates (#includeEtc) as the Allrun finds them
     proc = of12(
         "bash",
         "-c",
-        f'LD_LIBRARY_PATH="{of12_lib.parent}:$LD_LIBRARY_PATH" exec foamRun',
+        f'LD_LIBRARY_PATH="{of12_lib.parent}:$LD_LIBRARY_PATH"'
+        f' WM_PROJECT_SITE="{TOP}" exec foamRun',
         cwd=case,
         timeout=600,
     )
     assert proc.returncode == 0, proc.stdout[-3000:]
     assert proc.stdout.count("\nTime = ") == 1
     assert (case / f"{float(last) + 1e-5:.12g}" / "alpha.particles").is_file()
+    for name in ("bedStatistics:alphaMean", "agglomerates:trackID"):
+        assert f"restarting from {name} of time {last}" in proc.stdout, name
 
 
 def test_divergence_guard_on_two_ranks(of12_lib: Path, tmp_path: Path) -> None:

@@ -105,12 +105,16 @@ GU = "{ N_Bo 960; alphaCoh1 5e-2; }"
 LIBED2D = TOP / "tutorials/cohesiveFluidisedBed/liBed2D"
 
 
-def reference_bed(foam: Runner, dst: Path, steps: int, dt: float) -> Path:
+def reference_bed(
+    foam: Runner, dst: Path, steps: int, dt: float, statistics: bool = False
+) -> Path:
     """The liBed2D tutorial (Gu, N_Bo and alpha_coh,1 of its
     constant/cohesionParameters) on the preview mesh, fixed time step,
-    written at the end only, solvers converged to round-off."""
+    written at the end only, solvers converged to round-off; without
+    function objects, or with the tutorial's (statistics from 0 s)."""
     case = copy_case(LIBED2D, dst)
-    (case / "system/runOptions").write_text("resolution preview;\n")
+    options = "resolution preview;\n" + ("averageStart 0;\n" if statistics else "")
+    (case / "system/runOptions").write_text(options)
     shutil.copytree(case / "0.orig", case / "0")
     foam(["blockMesh"], cwd=case, log="log.blockMesh")
     foam(["setFields"], cwd=case, log="log.setFields")
@@ -123,7 +127,7 @@ def reference_bed(foam: Runner, dst: Path, steps: int, dt: float) -> Path:
         ("writeInterval", str(steps)),
         ("writePrecision", "17"),
         ("timePrecision", "12"),
-        ("functions", "{}"),
+        *([] if statistics else [("functions", "{}")]),
     ):
         set_entry(foam, case, control, name, value)
     tighten_solvers(case)
@@ -531,9 +535,11 @@ def test_restart_without_carried_state_warns(foam: Runner, tmp_path: Path) -> No
     assert len(warned) == 4, warned
 
 
-def divergent_bed(foam: Runner, dst: Path, dt: float) -> Path:
+def divergent_bed(
+    foam: Runner, dst: Path, dt: float, statistics: bool = False
+) -> Path:
     """The reference bed at a fixed time step far too large for it."""
-    case = reference_bed(foam, dst, 1000, dt)
+    case = reference_bed(foam, dst, 1000, dt, statistics)
     control = "system/controlDict"
     set_entry(foam, case, control, "writeInterval", "1000")
     return case
@@ -582,6 +588,58 @@ def test_divergence_guard_writes_a_complete_time(foam: Runner, tmp_path: Path) -
     assert log.count("\nTime = ") == 1
     assert "restart from time" not in log
     assert "Reading pPrimeByA" in log
+
+
+def test_divergence_guard_writes_the_statistics_state(
+    foam: Runner, tmp_path: Path
+) -> None:
+    """Before: with the tutorial's statistics the guard's last good time held
+    the fields, uniform/time and the function-object state file, but not the
+    state fields and snapshots that each statistics object writes after its
+    sample of a write time (bedStatistics:alphaMean, agglomerates:trackID,
+    ... : 10 files fewer than a write), although the message said
+    "complete".  The study tool then set the time aside as incomplete
+    (screening point (960, 0.3) at 1.74774 s), and a restart from it would
+    have lost the averages.  Now the time holds what a normal write of that
+    step holds, value for value, and the statistics restart from it."""
+    dt = 3e-3
+    case = divergent_bed(foam, tmp_path / "bed", dt, statistics=True)
+    reference = copy_case(case, tmp_path / "reference")
+    proc = foam(["cohesiveTwoPhaseEulerFoam"], cwd=case, log="log.diverge", check=False)
+    out = proc.stdout + proc.stderr
+    assert proc.returncode != 0
+    assert "Divergence: " in out, out[-3000:]
+    last = out.split("writing the last good time step ")[1].split()[0]
+    assert "with the state of 6 statistics objects" in out, out[-3000:]
+    steps = round(float(last) / dt)
+    assert steps >= 1
+
+    set_entry(foam, reference, "system/controlDict", "endTime", last)
+    set_entry(foam, reference, "system/controlDict", "writeInterval", str(steps))
+    foam(["cohesiveTwoPhaseEulerFoam"], cwd=reference, log="log.reference")
+    expected = written_files(reference / last)
+    state_fields = sorted(n for n in expected if ":" in n and "/" not in n)
+    assert "bedStatistics:alphaMean" in state_fields
+    assert "agglomerates:trackID" in state_fields
+    assert "uniform/functionObjects/functionObjectProperties" in expected
+    assert written_files(case / last) == expected
+    for name in [*state_fields, "agglomerateID"]:
+        assert rel_diff(field(case, last, name), field(reference, last, name)) == 0, (
+            name
+        )
+    properties = "uniform/functionObjects/functionObjectProperties"
+    state = FoamFile(case / last / properties).as_dict()
+    assert state == FoamFile(reference / last / properties).as_dict()
+
+    # the statistics continue from that state (a missing one is fatal)
+    control = "system/controlDict"
+    set_entry(foam, case, control, "startFrom", "latestTime")
+    set_entry(foam, case, control, "deltaT", "1e-5")
+    set_entry(foam, case, control, "endTime", f"{float(last) + 1e-5:.12g}")
+    log = foam(["cohesiveTwoPhaseEulerFoam"], cwd=case, log="log.restart").stdout
+    assert log.count("\nTime = ") == 1
+    for name in ("bedStatistics:alphaMean", "agglomerates:trackID"):
+        assert f"restarting from {name} of time {last}" in log, log[-3000:]
 
 
 def test_divergence_guard_checks_the_thermodynamic_state(

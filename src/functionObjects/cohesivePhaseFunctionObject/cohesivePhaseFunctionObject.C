@@ -376,9 +376,12 @@ Foam::functionObjects::cohesivePhaseFunctionObject::cohesivePhaseFunctionObject
     writePrecision_(12),
     nSamples_(0),
     lastSampleIndex_(-1),
-    seriesPtr_()
+    seriesPtr_(),
+    restartStateWriterPtr_()
 {
     cohesivePhaseFunctionObject::read(dict);
+
+    restartStateWriterPtr_.reset(new restartStateWriter(mesh_, *this));
 }
 
 
@@ -455,15 +458,21 @@ bool Foam::functionObjects::cohesivePhaseFunctionObject::execute()
     // written by functionObjectList after execute(), the state fields here)
     if (time().writeTime())
     {
-        writeState();
-
-        #ifdef COHESIVEFOAM_FOUNDATION
-        // v1912's functionObjectList writes the state after execute()
-        writeProperties();
-        #endif
+        writeRestartState();
     }
 
     return true;
+}
+
+
+void Foam::functionObjects::cohesivePhaseFunctionObject::writeRestartState()
+{
+    writeState();
+
+    #ifdef COHESIVEFOAM_FOUNDATION
+    // v1912's functionObjectList writes the state after execute()
+    writeProperties();
+    #endif
 }
 
 

@@ -115,6 +115,7 @@ SourceFiles
 #include "surfaceFields.H"
 #include "OFstream.H"
 #include "batchMeans.H"
+#include "restartStateWriter.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -162,6 +163,10 @@ protected:
 
         //- Time series file (master only, opened at the first sample)
         autoPtr<OFstream> seriesPtr_;
+
+        //- The handle through which the divergence guard writes this
+        //  object's restart state (restartStateWriter)
+        autoPtr<restartStateWriter> restartStateWriterPtr_;
 
 
     // Protected Member Functions
@@ -281,6 +286,12 @@ public:
 
 
     // Member Functions
+
+        //- Write the restart state at the current time: the state fields
+        //  and snapshots (writeState()) and, on OpenFOAM-12, this object's
+        //  part of the function-object state file (v1912's
+        //  functionObjectList writes that file itself)
+        void writeRestartState();
 
         //- Field name from entry \p key, default \p key + "." + phase
         word fieldName(const dictionary& dict, const word& key) const;
