@@ -33,8 +33,9 @@ import numpy as np
 import pytest
 import test_cohesionModels as tcm
 from foamlib import FoamFile
+from test_solver import TURB, reference_bed, set_entry
 
-from conftest import TOP, Runner, of12, of12_has
+from conftest import TOP, Runner, copy_case, of12, of12_has
 
 APP = TOP / "tests/apps/Test-cohesionModels"
 STEPS = 10  # time steps of the fluidisedBed runs
@@ -609,6 +610,237 @@ def test_divergence_guard_on_two_ranks(of12_lib: Path, tmp_path: Path) -> None:
     assert written_files(case / last) == parts[0]
     for name in ("alpha.particles", "p_rgh", "U.particles", "Theta.particles"):
         assert np.all(np.isfinite(field(case, last, name))), name
+
+
+# -- The cohesive terms on one state, on both platforms ----------------------
+
+# The state: the v1912 reference bed (preview mesh) after 40 steps of 2e-5 s
+# from rest; its fields are put into the OpenFOAM-12 tutorial on the same
+# mesh, and each platform takes PROBE_STEPS steps of 1e-9 s from it
+STATE_STEPS, STATE_DT, PROBE_DT, PROBE_STEPS = 40, 2e-5, 1e-9, 1
+STATE_FIELDS = (
+    "alpha.particles alpha.air U.particles U.air p p_rgh Theta.particles"
+    " T.air T.particles phi phi.air phi.particles nuCoh.particles"
+).split()
+THETA_READINGS = {
+    "sink": {"dissipationTerm": "sink"},
+    "source": {"dissipationTerm": "source"},
+    "boundedSource": {"dissipationTerm": "boundedSource"},
+    "cohesiveHeating": {"dissipationTerm": "off", "cohesiveHeating": "on"},
+}
+
+
+@pytest.fixture(scope="module")
+def shared_state(
+    foam: Runner, of12_lib: Path, tmp_path_factory: pytest.TempPathFactory
+) -> tuple[Path, Path]:
+    """The v1912 state, and the OpenFOAM-12 tutorial holding the same
+    fields (internal values; each platform's own boundary conditions)."""
+    root = tmp_path_factory.mktemp("sharedState")
+    v1912 = reference_bed(foam, root / "v1912", STATE_STEPS, STATE_DT)
+    foam(["cohesiveTwoPhaseEulerFoam"], cwd=v1912, log="log.state")
+    foam(
+        ["postProcess", "-func", "writeCellCentres", "-latestTime"],
+        cwd=v1912,
+        log="log.centres",
+    )
+    case = tutorial(root / "of12", statistics=False, adjustTimeStep="no", deltaT="1e-6")
+    allrun(case, "-resolution", "preview", "-endTime", "1e-6", "-writeInterval", "1e-6")
+    t0 = f"{STATE_STEPS * STATE_DT:.12g}"
+    for name in STATE_FIELDS:
+        values = np.asarray(FoamFile(v1912 / t0 / name)["internalField"], float)
+        target = FoamFile(case / "1e-06" / name)
+        target["internalField"] = float(values) if values.ndim == 0 else values
+    for name in ("alphaRhoPhi.air", "alphaRhoPhi.particles"):
+        (case / "1e-06" / name).unlink(missing_ok=True)  # made from phi
+    return v1912, case
+
+
+def probe_both(
+    foam: Runner,
+    of12_lib: Path,
+    state: tuple[Path, Path],
+    dst: Path,
+    entries: dict[str, str],
+    names: Sequence[str],
+    steps: int = PROBE_STEPS,
+) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """The fields names after steps steps of PROBE_DT from the shared
+    state, with the GuCoeffs entries set: (v1912, OpenFOAM-12) each."""
+    v1912 = copy_case(state[0], dst / "v1912")
+    for key, value in entries.items():
+        set_entry(foam, v1912, TURB, f"RAS/kineticTheoryCoeffs/GuCoeffs/{key}", value)
+    t0 = STATE_STEPS * STATE_DT
+    for key, value in (
+        ("startFrom", "latestTime"),
+        ("deltaT", f"{PROBE_DT:g}"),
+        ("endTime", f"{t0 + steps * PROBE_DT:.12g}"),
+        ("writeInterval", "1"),
+    ):
+        set_entry(foam, v1912, "system/controlDict", key, value)
+    foam(["cohesiveTwoPhaseEulerFoam"], cwd=v1912, log="log.probe")
+
+    case = dst / "of12"
+    shutil.copytree(state[1], case, symlinks=True)
+    # by text: foamlib writes the word "off" as the boolean "no", which the
+    # switches' enumerations refuse
+    transport = case / "constant/momentumTransport.particles"
+    text = transport.read_text()
+    for key, value in entries.items():
+        text, n = re.subn(
+            rf"^(\s*){key}\s+[^;]*;", rf"\g<1>{key} {value};", text, flags=re.M
+        )
+        if n == 0:
+            text, n = re.subn(
+                r"(\n\s*GuCoeffs\s*\n\s*\{)", rf"\1\n            {key} {value};", text
+            )
+        assert n == 1, (key, n)
+    transport.write_text(text)
+    end = 1e-6 + steps * PROBE_DT
+    (case / "system/runOptions").write_text(
+        (case / "system/runOptions").read_text()
+        + f"startFrom latestTime; deltaT {PROBE_DT:g}; endTime {end:.12g};"
+        " writeControl timeStep; writeInterval 1;"
+        " writePrecision 17; timePrecision 12;\n"
+    )
+    proc = of12(
+        "bash",
+        "-c",
+        f'LD_LIBRARY_PATH="{of12_lib.parent}:$LD_LIBRARY_PATH" exec foamRun',
+        cwd=case,
+        timeout=600,
+    )
+    assert proc.returncode == 0, proc.stdout[-3000:]
+    # both at the end time: OpenFOAM-12 counts a restart's writeInterval
+    # from the time index of the start, not of the first step
+    for run_case, time in ((v1912, t0 + steps * PROBE_DT), (case, end)):
+        assert latest_time(run_case) == pytest.approx(time, rel=1e-12), run_case
+    return {
+        name: (
+            field(v1912, f"{t0 + steps * PROBE_DT:.12g}", name),
+            field(case, f"{end:.12g}", name),
+        )
+        for name in names
+    }
+
+
+def latest_time(case: Path) -> float:
+    return max(
+        float(d.name) for d in case.iterdir() if re.fullmatch(r"[\d.e+-]+", d.name)
+    )
+
+
+def inner_cells(state: tuple[Path, Path]) -> np.ndarray:
+    """The cells two or more cells from the side walls: there the first step
+    differs (the Johnson-Jackson slip of each platform starts from its own
+    previous nut; docs/openfoam-12.md)."""
+    t0 = f"{STATE_STEPS * STATE_DT:.12g}"
+    x = np.asarray(FoamFile(state[0] / t0 / "C")["internalField"], dtype=float)[:, 0]
+    width = np.min(np.diff(np.unique(np.round(x, 12))))
+    return (x - x.min() > 1.5 * width) & (x.max() - x > 1.5 * width)
+
+
+def comparable_cells(
+    state: tuple[Path, Path],
+    gamma_dot: tuple[np.ndarray, np.ndarray],
+    rtol: float = 1e-4,
+) -> np.ndarray:
+    """The inner cells where the closures see the same state on both
+    platforms: the same shear rate to rtol.  The solvers' first step moves
+    a bed at rest differently: in its packed cells, where U is about 1e-5
+    m/s, the shear rate differs by up to 2x, while the cohesive stress
+    mu_coh gammaDot agrees to its digits."""
+    g19, g12 = gamma_dot
+    return inner_cells(state) & (np.abs(g12 - g19) <= rtol * np.abs(g19))
+
+
+@pytest.mark.parametrize("reading", sorted(THETA_READINGS))
+def test_theta_terms_equal_v1912(
+    foam: Runner,
+    of12_lib: Path,
+    shared_state: tuple[Path, Path],
+    tmp_path: Path,
+    reading: str,
+) -> None:
+    """Each reading of the cohesive Theta terms changes Theta on
+    OpenFOAM-12 (cohesiveKineticTheorySource) as on v1912: the difference
+    of the new Theta from the run with the term off agrees cell by cell
+    (comparable_cells) to 1e-3 of its largest value.  Before: OpenFOAM-12
+    had no case for dissipationTerm boundedSource, which then added
+    nothing (the same Theta as off)."""
+    names = ("Theta.particles", "gammaDot.particles")
+    off = {"dissipationTerm": "off", "cohesiveHeating": "off"}
+    base = probe_both(foam, of12_lib, shared_state, tmp_path / "off", off, names)
+    on = probe_both(
+        foam,
+        of12_lib,
+        shared_state,
+        tmp_path / reading,
+        {**off, **THETA_READINGS[reading]},
+        names,
+    )
+    cells = comparable_cells(shared_state, on["gammaDot.particles"])
+    assert cells.sum() >= 0.5 * inner_cells(shared_state).sum()
+    theta = "Theta.particles"
+    d19 = (on[theta][0] - base[theta][0])[cells]
+    d12 = (on[theta][1] - base[theta][1])[cells]
+    scale = np.max(np.abs(d19))
+    # far above the 17 digits' round-off of Theta
+    assert scale > 1e-12 * np.max(np.abs(base[theta][0])), "the term changes nothing"
+    assert np.max(np.abs(d12 - d19)) <= 1e-3 * scale, np.max(np.abs(d12 - d19)) / scale
+
+
+def test_scale_bulk_viscosity_equals_v1912(
+    foam: Runner, of12_lib: Path, shared_state: tuple[Path, Path], tmp_path: Path
+) -> None:
+    """scaleBulkViscosity on (before: a fatal error on OpenFOAM-12): the
+    total bulk viscosity lambda (mu_KT + mu_coh)/mu_KT that OpenFOAM-12
+    writes as the diagnostic lambda.particles equals v1912's in the
+    comparable bed cells to 1e-3 (measured: 8e-5), and it reaches the
+    particle momentum: the velocity after the second step differs from the
+    run with the switch off, in the pattern of v1912's difference
+    (correlation 0.994 measured, at least 0.9) and of its size (norm ratio
+    1.29 measured, within 2x: each solver's pressure answers the extra
+    stress in its own way)."""
+    # two steps: the state's lambda is unscaled, and the scaled one of the
+    # first step's correct() enters the second step's momentum equations
+    names = ("lambda.particles", "gammaDot.particles", "U.particles")
+    on = probe_both(
+        foam,
+        of12_lib,
+        shared_state,
+        tmp_path / "on",
+        {"scaleBulkViscosity": "on"},
+        names,
+        steps=2,
+    )
+    # off: OpenFOAM-12 writes no lambda (the stock one is not written)
+    off = probe_both(
+        foam,
+        of12_lib,
+        shared_state,
+        tmp_path / "off",
+        {"scaleBulkViscosity": "off"},
+        names[1:],
+        steps=2,
+    )
+    # lambda's cohesive part goes as mu_coh ~ 1/gammaDot: compared in the
+    # bed cells whose shear rates agree to 1e-3 (44 of 546 in this bed at
+    # rest; in the others each solver's first step left another gammaDot)
+    t0 = f"{STATE_STEPS * STATE_DT:.12g}"
+    bed = field(shared_state[0], t0, "alpha.particles") > 0.05
+    cells = comparable_cells(shared_state, on["gammaDot.particles"], 1e-3) & bed
+    assert cells.sum() >= 20, cells.sum()
+    lam19, lam12 = (v[cells] for v in on["lambda.particles"])
+    assert np.min(lam19) > 0
+    assert np.max(np.abs(lam12 - lam19) / lam19) <= 1e-3
+    d19 = (on["U.particles"][0] - off["U.particles"][0])[cells]
+    d12 = (on["U.particles"][1] - off["U.particles"][1])[cells]
+    scale = np.max(np.abs(d19))
+    assert scale > 0 and np.max(np.abs(d12)) > 0
+    corr = float(np.corrcoef(d19.ravel(), d12.ravel())[0, 1])
+    norms = float(np.linalg.norm(d12) / np.linalg.norm(d19))
+    assert corr >= 0.9 and 0.5 <= norms <= 2, (corr, norms)
 
 
 def written_files(time_dir: Path) -> set[str]:

@@ -535,9 +535,7 @@ def test_restart_without_carried_state_warns(foam: Runner, tmp_path: Path) -> No
     assert len(warned) == 4, warned
 
 
-def divergent_bed(
-    foam: Runner, dst: Path, dt: float, statistics: bool = False
-) -> Path:
+def divergent_bed(foam: Runner, dst: Path, dt: float, statistics: bool = False) -> Path:
     """The reference bed at a fixed time step far too large for it."""
     case = reference_bed(foam, dst, 1000, dt, statistics)
     control = "system/controlDict"

@@ -254,6 +254,7 @@ Foam::RASModels::cohesiveKineticTheoryModel::cohesiveKineticTheoryModel
         )
     ),
     sigmaC_(phaseField("sigmaC", dimPressure)),
+    lambdaCoh_(phaseField("lambdaCoh", dimArea/dimTime)),
     thetaSourceApplied_(false),
     phasePressureDiffusivity_(false),
 
@@ -262,6 +263,7 @@ Foam::RASModels::cohesiveKineticTheoryModel::cohesiveKineticTheoryModel
     tauShear_(phaseField("tauShear", dimPressure)),
     Rtau_(phaseField("Rtau", dimless)),
     gammaDot_(phaseField("gammaDot", inv(dimTime))),
+    lambdaTotal_(phaseField("lambda", dimArea/dimTime)),
     pCompressive_(phaseField("pCompressive", dimPressure))
 {
     // Unknown entries (typos) first, then the ranges: a misspelled
@@ -339,6 +341,8 @@ void Foam::RASModels::cohesiveKineticTheoryModel::addThetaSource
         cohesionModel_->dissipationCoeff(tauY, WbyX, phase_.d())
     );
 
+    const volSymmTensorField D(symm(fvc::grad(U_)));
+
     // eqn is a source of the right-hand side (fvModels): v1912's
     // "ThetaEqn -= S" is "eqn += S" here
     using dissipationTermType =
@@ -357,13 +361,19 @@ void Foam::RASModels::cohesiveKineticTheoryModel::addThetaSource
             eqn += (K*ThetaSqrt)();
             break;
         }
+        case dissipationTermType::boundedSource:
+        {
+            // The source, at most the work of the cohesive shear stress
+            // rho nu_coh 2 dev(D):D (the nu_coh of this step's momentum
+            // equations, after the maxNut limit), as on v1912
+            eqn += (min(K*ThetaSqrt, (2.0*rho*nuCoh_)*(dev(D) && D)))();
+            break;
+        }
         case dissipationTermType::off:
         {
             break;
         }
     }
-
-    const volSymmTensorField D(symm(fvc::grad(U_)));
 
     // The work of the cohesive pressure, -p_coh tr(D)
     eqn -= (cohesionModel_->pressure(alpha, sigmaC_)*tr(D))();
@@ -396,16 +406,6 @@ bool Foam::RASModels::cohesiveKineticTheoryModel::read()
     if (cohesionModel_.valid())
     {
         cohesionModel_->read();
-
-        if (cohesionModel_->scaleBulkViscosity())
-        {
-            FatalIOErrorInFunction(userCoeffs())
-                << "scaleBulkViscosity on is not available on OpenFOAM-12:"
-                << " the bulk viscosity lambda is private to its"
-                << " kineticTheoryModel; set scaleBulkViscosity off in "
-                << userCoeffs().name() << '/'
-                << cohesionModel_->type() << "Coeffs" << exit(FatalIOError);
-        }
     }
 
     const IOobject::writeOption wOpt =
@@ -419,6 +419,8 @@ bool Foam::RASModels::cohesiveKineticTheoryModel::read()
     {
         f->writeOpt() = wOpt;
     }
+    lambdaTotal_.writeOpt() =
+        scaleBulkViscosity() ? wOpt : IOobject::NO_WRITE;
 
     return true;
 }
@@ -485,6 +487,61 @@ Foam::RASModels::cohesiveKineticTheoryModel::pPrimef() const
 }
 
 
+bool Foam::RASModels::cohesiveKineticTheoryModel::scaleBulkViscosity() const
+{
+    return
+        cohesionModel_.valid()
+     && cohesionModel_->active()
+     && cohesionModel_->scaleBulkViscosity();
+}
+
+
+Foam::tmp<Foam::volSymmTensorField>
+Foam::RASModels::cohesiveKineticTheoryModel::sigma() const
+{
+    tmp<volSymmTensorField> tsigma(kineticTheoryModel::sigma());
+    if (scaleBulkViscosity())
+    {
+        // As the stock -(lambda div(phi)) I
+        tsigma.ref() -= (lambdaCoh_*fvc::div(phi_))*symmTensor::I;
+    }
+    return tsigma;
+}
+
+
+Foam::tmp<Foam::volSymmTensorField>
+Foam::RASModels::cohesiveKineticTheoryModel::devTau() const
+{
+    tmp<volSymmTensorField> tdevTau(kineticTheoryModel::devTau());
+    if (scaleBulkViscosity())
+    {
+        tdevTau.ref() -= ((rho_*lambdaCoh_)*fvc::div(phi_))*symmTensor::I;
+    }
+    return tdevTau;
+}
+
+
+Foam::tmp<Foam::fvVectorMatrix>
+Foam::RASModels::cohesiveKineticTheoryModel::divDevTau
+(
+    volVectorField& U
+) const
+{
+    tmp<fvVectorMatrix> tEqn(kineticTheoryModel::divDevTau(U));
+    if (scaleBulkViscosity())
+    {
+        // The stock term's scheme (div is linear in the stress)
+        tEqn.ref() -= fvc::div
+        (
+            ((rho_*lambdaCoh_)*fvc::div(phi_))
+           *dimensioned<symmTensor>("I", dimless, symmTensor::I),
+            "divDevTau(" + U_.name() + ')'
+        );
+    }
+    return tEqn;
+}
+
+
 void Foam::RASModels::cohesiveKineticTheoryModel::correct()
 {
     updateSigmaC();
@@ -531,6 +588,17 @@ void Foam::RASModels::cohesiveKineticTheoryModel::correct()
             dimensionedScalar(dimArea/dimTime, 0)
         );
         nut_ += nuCoh_;
+
+        if (scaleBulkViscosity())
+        {
+            // v1912: lambda (mu_KT + mu_coh)/mu_KT; here its cohesive part
+            const dimensionedScalar muSmall
+            (
+                "muSmall", muKT.dimensions(), compat::vSmall
+            );
+            lambdaCoh_ = stockField("lambda")*muCoh/max(muKT, muSmall);
+            lambdaTotal_ = stockField("lambda") + lambdaCoh_;
+        }
     }
 
     updateDiagnostics(alpha, muKT, muCoh);

@@ -55,13 +55,22 @@ Description
     With cohesionModel none nothing is added: every field is the stock
     kinetic theory's bit for bit.
 
-    Not available on OpenFOAM-12 (fatal when switched on): the Gu switch
-    scaleBulkViscosity (lambda is private to kineticTheoryModel and not
-    written), and the diagnostic ps (it needs the private frictional
-    sub-model).  The diagnostics tauYield, pTensile, tauShear, Rtau,
-    gammaDot and pCompressive (<field>.<phase>; pCompressive from a copy of
-    the granular-pressure model selected by the same entry, with the stock
-    gs0) are, and are registered for the function objects.
+    - the Gu switch scaleBulkViscosity: v1912 scales Lun's bulk viscosity
+      lambda by (mu_KT + mu_coh)/mu_KT in the stress (not in the Theta
+      equation, whose stress work uses the unscaled lambda on v1912 too).
+      The stock lambda is private but registered (kineticTheory:lambda),
+      so its cohesive part lambda mu_coh/mu_KT (lambdaCoh_, from this
+      correct(), with the stock mu_KT after its maxNut limit) is added to
+      the stress in sigma(), devTau() and divDevTau(), the same terms the
+      stock functions hold for lambda.  With the switch off they are the
+      stock functions.  The total lambda is written as the diagnostic
+      lambda.<phase> (v1912 writes the same field for its restarts).
+
+    Not available on OpenFOAM-12: the diagnostic ps (it needs the private
+    frictional sub-model).  The diagnostics tauYield, pTensile, tauShear,
+    Rtau, gammaDot and pCompressive (<field>.<phase>; pCompressive from a
+    copy of the granular-pressure model selected by the same entry, with
+    the stock gs0) are, and are registered for the function objects.
 
 Usage
     constant/momentumTransport.particles:
@@ -146,6 +155,10 @@ class cohesiveKineticTheoryModel
         //- Cohesive stress scale sigma_c [Pa]
         volScalarField sigmaC_;
 
+        //- The cohesive part of the bulk viscosity, lambda mu_coh/mu_KT
+        //  (scaleBulkViscosity on; else zero and unused)
+        volScalarField lambdaCoh_;
+
         //- Was the Theta source applied in this correct()?
         mutable bool thetaSourceApplied_;
 
@@ -160,6 +173,10 @@ class cohesiveKineticTheoryModel
             volScalarField tauShear_;
             volScalarField Rtau_;
             volScalarField gammaDot_;
+
+            //- The total bulk viscosity, the stock lambda + lambdaCoh_
+            //  (written with the diagnostics when scaleBulkViscosity is on)
+            volScalarField lambdaTotal_;
 
             //- p_kt + p_fc: the compressive part of v1912's p_s (the
             //  function objects' tensile cells are pTensile + pCompressive
@@ -181,8 +198,7 @@ class cohesiveKineticTheoryModel
         //- The user's coefficient dictionary
         const dictionary& userCoeffs() const;
 
-        //- Fatal for unknown entries, coefficients out of range and the
-        //  switches OpenFOAM-12 does not allow
+        //- Fatal for unknown entries and coefficients out of range
         void checkCoeffs() const;
 
         //- |g| from the registry
@@ -193,6 +209,9 @@ class cohesiveKineticTheoryModel
 
         //- A field the stock model registers, kineticTheory:<name>.<phase>
         const volScalarField& stockField(const word& name) const;
+
+        //- Is scaleBulkViscosity on (and the cohesion active)?
+        bool scaleBulkViscosity() const;
 
         //- The diagnostic fields from the current state
         void updateDiagnostics
@@ -263,6 +282,16 @@ public:
         //- Face d p_s/d eps_s including the cohesive part; while
         //  setPhasePressureDiffusivity(true), its non-negative part
         virtual tmp<surfaceScalarField> pPrimef() const;
+
+        //- Stress (kinematic), with the cohesive part of the bulk viscosity
+        virtual tmp<volSymmTensorField> sigma() const;
+
+        //- Effective stress, with the cohesive part of the bulk viscosity
+        virtual tmp<volSymmTensorField> devTau() const;
+
+        //- Divergence of the effective stress, with the cohesive part of
+        //  the bulk viscosity
+        virtual tmp<fvVectorMatrix> divDevTau(volVectorField& U) const;
 
         //- Make pPrimef() the diffusivity of the implicit phase-pressure
         //  operator, max(pPrimef, 0) (on), or the phase-pressure force's
