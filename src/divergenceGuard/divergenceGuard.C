@@ -184,9 +184,12 @@ Foam::string Foam::divergenceGuard::writeLastGood()
                 functions[i].name()
             )
         );
-        if (mesh_.foundObject<regIOobject>(handle))
+        if
+        (
+            mesh_.foundObject<regIOobject>(handle)
+         && mesh_.lookupObject<regIOobject>(handle).write()
+        )
         {
-            mesh_.lookupObject<regIOobject>(handle).write();
             ++nStateWriters;
         }
     }

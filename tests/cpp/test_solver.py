@@ -106,14 +106,22 @@ LIBED2D = TOP / "tutorials/cohesiveFluidisedBed/liBed2D"
 
 
 def reference_bed(
-    foam: Runner, dst: Path, steps: int, dt: float, statistics: bool = False
+    foam: Runner,
+    dst: Path,
+    steps: int,
+    dt: float,
+    statistics: bool = False,
+    average_start: float = 0,
 ) -> Path:
     """The liBed2D tutorial (Gu, N_Bo and alpha_coh,1 of its
     constant/cohesionParameters) on the preview mesh, fixed time step,
     written at the end only, solvers converged to round-off; without
-    function objects, or with the tutorial's (statistics from 0 s)."""
+    function objects, or with the tutorial's (statistics from
+    average_start)."""
     case = copy_case(LIBED2D, dst)
-    options = "resolution preview;\n" + ("averageStart 0;\n" if statistics else "")
+    options = "resolution preview;\n" + (
+        f"averageStart {average_start:g};\n" if statistics else ""
+    )
     (case / "system/runOptions").write_text(options)
     shutil.copytree(case / "0.orig", case / "0")
     foam(["blockMesh"], cwd=case, log="log.blockMesh")
@@ -535,9 +543,15 @@ def test_restart_without_carried_state_warns(foam: Runner, tmp_path: Path) -> No
     assert len(warned) == 4, warned
 
 
-def divergent_bed(foam: Runner, dst: Path, dt: float, statistics: bool = False) -> Path:
+def divergent_bed(
+    foam: Runner,
+    dst: Path,
+    dt: float,
+    statistics: bool = False,
+    average_start: float = 0,
+) -> Path:
     """The reference bed at a fixed time step far too large for it."""
-    case = reference_bed(foam, dst, 1000, dt, statistics)
+    case = reference_bed(foam, dst, 1000, dt, statistics, average_start)
     control = "system/controlDict"
     set_entry(foam, case, control, "writeInterval", "1000")
     return case
@@ -588,8 +602,9 @@ def test_divergence_guard_writes_a_complete_time(foam: Runner, tmp_path: Path) -
     assert "Reading pPrimeByA" in log
 
 
+@pytest.mark.parametrize("average_start", [0, 1], ids=["sampling", "before-window"])
 def test_divergence_guard_writes_the_statistics_state(
-    foam: Runner, tmp_path: Path
+    foam: Runner, tmp_path: Path, average_start: float
 ) -> None:
     """Before: with the tutorial's statistics the guard's last good time held
     the fields, uniform/time and the function-object state file, but not the
@@ -599,16 +614,20 @@ def test_divergence_guard_writes_the_statistics_state(
     "complete".  The study tool then set the time aside as incomplete
     (screening point (960, 0.3) at 1.74774 s), and a restart from it would
     have lost the averages.  Now the time holds what a normal write of that
-    step holds, value for value, and the statistics restart from it."""
+    step holds, value for value, and the statistics restart from it.
+    Before the statistics' window (averageStart 1 s, the bed diverges in
+    its first steps) a normal write holds no state of theirs (OpenFOAM's
+    timeControl does not run them), and neither does the guard's."""
     dt = 3e-3
-    case = divergent_bed(foam, tmp_path / "bed", dt, statistics=True)
+    case = divergent_bed(
+        foam, tmp_path / "bed", dt, statistics=True, average_start=average_start
+    )
     reference = copy_case(case, tmp_path / "reference")
     proc = foam(["cohesiveTwoPhaseEulerFoam"], cwd=case, log="log.diverge", check=False)
     out = proc.stdout + proc.stderr
     assert proc.returncode != 0
     assert "Divergence: " in out, out[-3000:]
     last = out.split("writing the last good time step ")[1].split()[0]
-    assert "with the state of 6 statistics objects" in out, out[-3000:]
     steps = round(float(last) / dt)
     assert steps >= 1
 
@@ -616,7 +635,15 @@ def test_divergence_guard_writes_the_statistics_state(
     set_entry(foam, reference, "system/controlDict", "writeInterval", str(steps))
     foam(["cohesiveTwoPhaseEulerFoam"], cwd=reference, log="log.reference")
     expected = written_files(reference / last)
-    state_fields = sorted(n for n in expected if ":" in n and "/" not in n)
+    state_fields = sorted(
+        n for n in expected if ":" in n and "/" not in n and not n.startswith("thermo:")
+    )
+    if average_start > 0:
+        assert "statistics objects" not in out, out[-3000:]
+        assert not state_fields
+        assert written_files(case / last) == expected
+        return
+    assert "with the state of 6 statistics objects" in out, out[-3000:]
     assert "bedStatistics:alphaMean" in state_fields
     assert "agglomerates:trackID" in state_fields
     assert "uniform/functionObjects/functionObjectProperties" in expected

@@ -376,6 +376,7 @@ Foam::functionObjects::cohesivePhaseFunctionObject::cohesivePhaseFunctionObject
     writePrecision_(12),
     nSamples_(0),
     lastSampleIndex_(-1),
+    lastExecuteIndex_(-1),
     seriesPtr_(),
     restartStateWriterPtr_()
 {
@@ -448,6 +449,8 @@ bool Foam::functionObjects::cohesivePhaseFunctionObject::read
 
 bool Foam::functionObjects::cohesivePhaseFunctionObject::execute()
 {
+    lastExecuteIndex_ = time().timeIndex();
+
     if (sampleNow())
     {
         sample();

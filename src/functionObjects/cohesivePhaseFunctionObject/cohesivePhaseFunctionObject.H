@@ -161,6 +161,10 @@ protected:
         //- Time index of the last sample (no double sampling)
         label lastSampleIndex_;
 
+        //- Time index of the last execute() (OpenFOAM's timeControl does
+        //  not call it outside the object's window)
+        label lastExecuteIndex_;
+
         //- Time series file (master only, opened at the first sample)
         autoPtr<OFstream> seriesPtr_;
 
@@ -292,6 +296,13 @@ public:
         //  part of the function-object state file (v1912's
         //  functionObjectList writes that file itself)
         void writeRestartState();
+
+        //- Was execute() called at time index \p timeIndex?  (Only then
+        //  does a write at that step hold this object's state)
+        bool executedAt(const label timeIndex) const
+        {
+            return lastExecuteIndex_ == timeIndex;
+        }
 
         //- Field name from entry \p key, default \p key + "." + phase
         word fieldName(const dictionary& dict, const word& key) const;

@@ -53,8 +53,14 @@ bool Foam::functionObjects::restartStateWriter::writeData(Ostream&) const
 
 bool Foam::functionObjects::restartStateWriter::write(const bool) const
 {
-    owner_.writeRestartState();
-    return true;
+    // As a normal write of this step: the state only if the object ran at
+    // it (outside its window OpenFOAM's timeControl does not run it)
+    if (owner_.executedAt(db().time().timeIndex()))
+    {
+        owner_.writeRestartState();
+        return true;
+    }
+    return false;
 }
 
 

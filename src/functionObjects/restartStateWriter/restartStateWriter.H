@@ -98,7 +98,8 @@ public:
         //- No data of its own
         virtual bool writeData(Ostream&) const;
 
-        //- Write the owner's restart state at the current time
+        //- Write the owner's restart state at the current time, if the
+        //  owner executed at this time step; true if written
         virtual bool write(const bool valid = true) const;
 
 
