@@ -40,9 +40,9 @@ Description
     of uniform/functionObjects; on v1912 that file holds every function
     object's state), so that the time holds what a normal write holds and
     is restartable (startFrom latestTime continues from it, and the
-    statistics continue as if the run had been written there).  When the previous step was itself a
-    write time, or the start time, it is on disk already and nothing is
-    written.  Nothing written before is touched, and the broken step is
+    statistics continue as if the run had been written there).  When the
+    previous step was itself a write time, or the start time, it is on disk
+    already and nothing is written.  Nothing written before is touched, and the broken step is
     never written.  The copy costs one set of the written fields in memory
     and one copy of them per step; writeLastGood off avoids both (the
     failure then names the last time on disk).
