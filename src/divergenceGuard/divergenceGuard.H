@@ -42,10 +42,10 @@ Description
     is restartable (startFrom latestTime continues from it, and the
     statistics continue as if the run had been written there).  When the
     previous step was itself a write time, or the start time, it is on disk
-    already and nothing is written.  Nothing written before is touched, and the broken step is
-    never written.  The copy costs one set of the written fields in memory
-    and one copy of them per step; writeLastGood off avoids both (the
-    failure then names the last time on disk).
+    already and nothing is written.  Nothing written before is touched, and
+    the broken step is never written.  The copy costs one set of the
+    written fields in memory and one copy of them per step; writeLastGood
+    off avoids both (the failure then names the last time on disk).
 
     alphaTolerance defaults to 1e-2: MULES bounds alpha by alphaMax, but the
     implicit phase-pressure correction after it may overshoot a little in a
