@@ -561,6 +561,38 @@ def written_files(time_dir: Path) -> set[str]:
     return {str(p.relative_to(time_dir)) for p in time_dir.rglob("*") if p.is_file()}
 
 
+def diverge_then_write_normally(
+    foam: Runner, case: Path, reference: Path, dt: float
+) -> tuple[str, str, set[str]]:
+    """Run case (a fixed step dt) until the guard stops it, then reference
+    (a copy made before) to the guard's last good time, written there by a
+    normal write: the guard's output, that time and the normal write's
+    files."""
+    proc = foam(["cohesiveTwoPhaseEulerFoam"], cwd=case, log="log.diverge", check=False)
+    out = proc.stdout + proc.stderr
+    assert proc.returncode != 0
+    assert "Divergence: " in out, out[-3000:]
+    last = out.split("writing the last good time step ")[1].split()[0]
+    assert "is written (complete" in out
+    steps = round(float(last) / dt)
+    assert steps >= 1
+    set_entry(foam, reference, "system/controlDict", "endTime", last)
+    set_entry(foam, reference, "system/controlDict", "writeInterval", str(steps))
+    foam(["cohesiveTwoPhaseEulerFoam"], cwd=reference, log="log.reference")
+    return out, last, written_files(reference / last)
+
+
+def restart_one_step(foam: Runner, case: Path, last: str) -> str:
+    """One step of 1e-5 s from latestTime, which must be last; its log."""
+    control = "system/controlDict"
+    set_entry(foam, case, control, "startFrom", "latestTime")
+    set_entry(foam, case, control, "deltaT", "1e-5")
+    set_entry(foam, case, control, "endTime", f"{float(last) + 1e-5:.12g}")
+    log = foam(["cohesiveTwoPhaseEulerFoam"], cwd=case, log="log.restart").stdout
+    assert log.count("\nTime = ") == 1
+    return log
+
+
 def test_divergence_guard_writes_a_complete_time(foam: Runner, tmp_path: Path) -> None:
     """Before: after 'adjustTimeStep no; deltaT 3e-3' the guard reported the
     last good time step as written, but it held 9 of the 35 files of a time
@@ -570,20 +602,8 @@ def test_divergence_guard_writes_a_complete_time(foam: Runner, tmp_path: Path) -
     dt = 3e-3
     case = divergent_bed(foam, tmp_path / "bed", dt)
     reference = copy_case(case, tmp_path / "reference")
-    proc = foam(["cohesiveTwoPhaseEulerFoam"], cwd=case, log="log.diverge", check=False)
-    out = proc.stdout + proc.stderr
-    assert proc.returncode != 0
-    assert "Divergence: " in out, out[-3000:]
-    last = out.split("writing the last good time step ")[1].split()[0]
-    assert "is written (complete" in out
-    steps = round(float(last) / dt)
-    assert steps >= 1
-
     # a normal write of the same time: the same files
-    set_entry(foam, reference, "system/controlDict", "endTime", last)
-    set_entry(foam, reference, "system/controlDict", "writeInterval", str(steps))
-    foam(["cohesiveTwoPhaseEulerFoam"], cwd=reference, log="log.reference")
-    expected = written_files(reference / last)
+    _, last, expected = diverge_then_write_normally(foam, case, reference, dt)
     assert "uniform/time" in expected
     # Ur = U1 - U2 included, which the stock write.H derives for viewing
     assert "Ur" in expected
@@ -592,12 +612,7 @@ def test_divergence_guard_writes_a_complete_time(foam: Runner, tmp_path: Path) -
         assert rel_diff(field(case, last, name), field(reference, last, name)) == 0
 
     # latestTime is that time, and the run continues from it (smaller step)
-    control = "system/controlDict"
-    set_entry(foam, case, control, "startFrom", "latestTime")
-    set_entry(foam, case, control, "deltaT", "1e-5")
-    set_entry(foam, case, control, "endTime", f"{float(last) + 1e-5:.12g}")
-    log = foam(["cohesiveTwoPhaseEulerFoam"], cwd=case, log="log.restart").stdout
-    assert log.count("\nTime = ") == 1
+    log = restart_one_step(foam, case, last)
     assert "restart from time" not in log
     assert "Reading pPrimeByA" in log
 
@@ -623,18 +638,7 @@ def test_divergence_guard_writes_the_statistics_state(
         foam, tmp_path / "bed", dt, statistics=True, average_start=average_start
     )
     reference = copy_case(case, tmp_path / "reference")
-    proc = foam(["cohesiveTwoPhaseEulerFoam"], cwd=case, log="log.diverge", check=False)
-    out = proc.stdout + proc.stderr
-    assert proc.returncode != 0
-    assert "Divergence: " in out, out[-3000:]
-    last = out.split("writing the last good time step ")[1].split()[0]
-    steps = round(float(last) / dt)
-    assert steps >= 1
-
-    set_entry(foam, reference, "system/controlDict", "endTime", last)
-    set_entry(foam, reference, "system/controlDict", "writeInterval", str(steps))
-    foam(["cohesiveTwoPhaseEulerFoam"], cwd=reference, log="log.reference")
-    expected = written_files(reference / last)
+    out, last, expected = diverge_then_write_normally(foam, case, reference, dt)
     state_fields = sorted(
         n for n in expected if ":" in n and "/" not in n and not n.startswith("thermo:")
     )
@@ -657,12 +661,7 @@ def test_divergence_guard_writes_the_statistics_state(
     assert state == FoamFile(reference / last / properties).as_dict()
 
     # the statistics continue from that state (a missing one is fatal)
-    control = "system/controlDict"
-    set_entry(foam, case, control, "startFrom", "latestTime")
-    set_entry(foam, case, control, "deltaT", "1e-5")
-    set_entry(foam, case, control, "endTime", f"{float(last) + 1e-5:.12g}")
-    log = foam(["cohesiveTwoPhaseEulerFoam"], cwd=case, log="log.restart").stdout
-    assert log.count("\nTime = ") == 1
+    log = restart_one_step(foam, case, last)
     for name in ("bedStatistics:alphaMean", "agglomerates:trackID"):
         assert f"restarting from {name} of time {last}" in log, log[-3000:]
 
