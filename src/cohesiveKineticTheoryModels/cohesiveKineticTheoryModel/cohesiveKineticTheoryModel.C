@@ -250,63 +250,19 @@ void Foam::RASModels::cohesiveKineticTheoryModel::solveTheta
 
     if (cohesionModel_->active())
     {
-        // Cohesive dissipation K sqrt(Theta), implicit, and the work of the
-        // cohesive pressure -p_coh tr(D), explicit (both on the right-hand
-        // side, hence subtracted from the matrix)
-        const volScalarField tauY(cohesionModel_->tauYield(alpha, sigmaC_));
-        const volScalarField WbyX(cohesionModel_->WbyX(Theta_, rho, tauY));
-        const volScalarField K
+        // The cohesive terms, on the right-hand side (hence subtracted
+        // from the matrix); nuCoh_ is the cohesive viscosity this step's
+        // momentum equations used (the previous correct())
+        tmp<volScalarField> Sp, Su;
+        cohesionModel_->thetaSource
         (
-            cohesionModel_->dissipationCoeff(tauY, WbyX, da)
+            alpha, rho, Theta_, sigmaC_, da, D, nuCoh_, Sp, Su
         );
-
-        using dissipationTermType =
-            kineticTheoryModels::cohesionModel::dissipationTermType;
-        switch (cohesionModel_->dissipationTerm())
+        if (Sp.valid())
         {
-            case dissipationTermType::sink:
-            {
-                ThetaEqn -= fvm::Sp(-K/(ThetaSqrt + ThetaSmallSqrt), Theta_);
-                break;
-            }
-            case dissipationTermType::source:
-            {
-                // Explicit: a positive source needs no linearisation
-                ThetaEqn -= (K*ThetaSqrt)().internalField();
-                break;
-            }
-            case dissipationTermType::boundedSource:
-            {
-                // The source, at most the work of the cohesive shear
-                // stress rho nu_coh 2 dev(D):D (nu_coh of this step's
-                // momentum equations, after the maxNut limit): in a bed
-                // that does not deform no bond is broken and none heats
-                ThetaEqn -=
-                (
-                    min(K*ThetaSqrt, (2.0*rho*nuCoh_)*(dev(D) && D))
-                )().internalField();
-                break;
-            }
-            case dissipationTermType::off:
-            {
-                break;
-            }
+            ThetaEqn -= fvm::Sp(Sp(), Theta_);
         }
-        ThetaEqn +=
-            (cohesionModel_->pressure(alpha, sigmaC_)*tr(D))().internalField();
-
-        if (cohesionModel_->cohesiveHeating())
-        {
-            // The work of the cohesive shear stress, rho nu_coh 2 dev(D):D
-            // (>= 0), with the cohesive viscosity the momentum equations of
-            // this step used (the previous correct(), after the maxNut
-            // limit): the mean flow's loss to it becomes pseudo-thermal
-            // energy, as the kinetic-collisional stress's does above
-            ThetaEqn -=
-            (
-                (2.0*rho*nuCoh_)*(dev(D) && D)
-            )().internalField();
-        }
+        ThetaEqn -= Su().internalField();
     }
 
     ThetaEqn.relax();

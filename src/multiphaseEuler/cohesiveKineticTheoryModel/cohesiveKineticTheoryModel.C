@@ -330,61 +330,19 @@ void Foam::RASModels::cohesiveKineticTheoryModel::addThetaSource
         return;
     }
 
-    const dimensionedScalar ThetaSmall("ThetaSmall", Theta.dimensions(), 1e-6);
-    const dimensionedScalar ThetaSmallSqrt(sqrt(ThetaSmall));
-    const volScalarField ThetaSqrt("sqrtTheta", sqrt(Theta));
-
-    const volScalarField tauY(cohesionModel_->tauYield(alpha, sigmaC_));
-    const volScalarField WbyX(cohesionModel_->WbyX(Theta, rho, tauY));
-    const volScalarField K
-    (
-        cohesionModel_->dissipationCoeff(tauY, WbyX, phase_.d())
-    );
-
-    const volSymmTensorField D(symm(fvc::grad(U_)));
-
     // eqn is a source of the right-hand side (fvModels): v1912's
     // "ThetaEqn -= S" is "eqn += S" here
-    using dissipationTermType =
-        kineticTheoryModels::cohesionModel::dissipationTermType;
-    switch (cohesionModel_->dissipationTerm())
+    tmp<volScalarField> Sp, Su;
+    cohesionModel_->thetaSource
+    (
+        alpha, rho, Theta, sigmaC_, phase_.d(), symm(fvc::grad(U_)), nuCoh_,
+        Sp, Su
+    );
+    if (Sp.valid())
     {
-        case dissipationTermType::sink:
-        {
-            // Implicit, regularised like the stock model's J2 term
-            eqn += fvm::Sp(-K/(ThetaSqrt + ThetaSmallSqrt), Theta);
-            break;
-        }
-        case dissipationTermType::source:
-        {
-            // Explicit: a positive source needs no linearisation
-            eqn += (K*ThetaSqrt)();
-            break;
-        }
-        case dissipationTermType::boundedSource:
-        {
-            // The source, at most the work of the cohesive shear stress
-            // rho nu_coh 2 dev(D):D (the nu_coh of this step's momentum
-            // equations, after the maxNut limit), as on v1912
-            eqn += (min(K*ThetaSqrt, (2.0*rho*nuCoh_)*(dev(D) && D)))();
-            break;
-        }
-        case dissipationTermType::off:
-        {
-            break;
-        }
+        eqn += fvm::Sp(Sp(), Theta);
     }
-
-    // The work of the cohesive pressure, -p_coh tr(D)
-    eqn -= (cohesionModel_->pressure(alpha, sigmaC_)*tr(D))();
-
-    if (cohesionModel_->cohesiveHeating())
-    {
-        // The work of the cohesive shear stress, rho nu_coh 2 dev(D):D
-        // (>= 0), with the cohesive viscosity of the momentum equations of
-        // this step (the previous correct(), after the maxNut limit)
-        eqn += ((2.0*rho*nuCoh_)*(dev(D) && D))();
-    }
+    eqn += Su();
 }
 
 
@@ -596,8 +554,9 @@ void Foam::RASModels::cohesiveKineticTheoryModel::correct()
             (
                 "muSmall", muKT.dimensions(), compat::vSmall
             );
-            lambdaCoh_ = stockField("lambda")*muCoh/max(muKT, muSmall);
-            lambdaTotal_ = stockField("lambda") + lambdaCoh_;
+            const volScalarField& lambda = stockField("lambda");
+            lambdaCoh_ = lambda*muCoh/max(muKT, muSmall);
+            lambdaTotal_ = lambda + lambdaCoh_;
         }
     }
 

@@ -111,4 +111,65 @@ Foam::kineticTheoryModels::cohesionModel::pressure
 }
 
 
+void Foam::kineticTheoryModels::cohesionModel::thetaSource
+(
+    const volScalarField& alpha,
+    const volScalarField& rho,
+    const volScalarField& Theta,
+    const volScalarField& sigmaC,
+    const volScalarField& d,
+    const volSymmTensorField& D,
+    const volScalarField& nuCoh,
+    tmp<volScalarField>& Sp,
+    tmp<volScalarField>& Su
+) const
+{
+    const dimensionedScalar ThetaSmall("ThetaSmall", Theta.dimensions(), 1e-6);
+    const volScalarField ThetaSqrt("sqrtTheta", sqrt(Theta));
+
+    const volScalarField tauY(tauYield(alpha, sigmaC));
+    const volScalarField K(dissipationCoeff(tauY, WbyX(Theta, rho, tauY), d));
+
+    // The work of the cohesive shear stress (>= 0): the mean flow's loss to
+    // it, which becomes pseudo-thermal energy as the kinetic-collisional
+    // stress's does; in a bed that does not deform no bond is broken
+    const auto work = [&]()
+    {
+        return tmp<volScalarField>((2.0*rho*nuCoh)*(dev(D) && D));
+    };
+
+    // The work of the cohesive pressure
+    Su = -pressure(alpha, sigmaC)*tr(D);
+    Sp.clear();
+
+    switch (dissipationTerm())
+    {
+        case dissipationTermType::sink:
+        {
+            Sp = -K/(ThetaSqrt + sqrt(ThetaSmall));
+            break;
+        }
+        case dissipationTermType::source:
+        {
+            Su.ref() += K*ThetaSqrt;
+            break;
+        }
+        case dissipationTermType::boundedSource:
+        {
+            Su.ref() += min(K*ThetaSqrt, work());
+            break;
+        }
+        case dissipationTermType::off:
+        {
+            break;
+        }
+    }
+
+    if (cohesiveHeating())
+    {
+        Su.ref() += work();
+    }
+}
+
+
 // ************************************************************************* //

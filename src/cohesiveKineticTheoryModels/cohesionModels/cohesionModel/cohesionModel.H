@@ -253,6 +253,31 @@ public:
             const volScalarField& d
         ) const = 0;
 
+        //- The cohesive terms of the granular-temperature equation, a
+        //  source S = Sp Theta + Su on its right-hand side [W/m^3]:
+        //  the alpha_coh,3 term K sqrt(Theta) as dissipationTerm() says
+        //  (sink: in Sp, implicit, regularised like the stock J2 term;
+        //  source: in Su, explicit, a positive source needs no
+        //  linearisation; boundedSource: in Su, at most the cohesive shear
+        //  stress's work; off: nothing), the work of the cohesive pressure
+        //  -p_coh tr(D), and with cohesiveHeating() the cohesive shear
+        //  stress's work rho nu_coh 2 dev(D):D (nuCoh: the cohesive
+        //  viscosity the momentum equations used, after the maxNut limit).
+        //  One definition for the Theta equations of both platforms; Sp is
+        //  left empty unless the term is a sink.
+        void thetaSource
+        (
+            const volScalarField& alpha,
+            const volScalarField& rho,
+            const volScalarField& Theta,
+            const volScalarField& sigmaC,
+            const volScalarField& d,
+            const volSymmTensorField& D,
+            const volScalarField& nuCoh,
+            tmp<volScalarField>& Sp,
+            tmp<volScalarField>& Su
+        ) const;
+
         //- Re-read the coefficients
         virtual bool read()
         {
