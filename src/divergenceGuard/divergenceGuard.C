@@ -184,11 +184,9 @@ Foam::string Foam::divergenceGuard::writeLastGood()
                 functions[i].name()
             )
         );
-        if
-        (
-            mesh_.foundObject<regIOobject>(handle)
-         && mesh_.lookupObject<regIOobject>(handle).write()
-        )
+        const regIOobject* writer =
+            compat::findObject<regIOobject>(mesh_, handle);
+        if (writer && writer->write())
         {
             ++nStateWriters;
         }

@@ -63,10 +63,6 @@ class restartStateWriter
 
 public:
 
-    //- Runtime type information
-    TypeName("cohesiveRestartState");
-
-
     // Static Member Functions
 
         //- The registered name of the handle of function object \p name
