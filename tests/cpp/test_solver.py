@@ -543,18 +543,9 @@ def test_restart_without_carried_state_warns(foam: Runner, tmp_path: Path) -> No
     assert len(warned) == 4, warned
 
 
-def divergent_bed(
-    foam: Runner,
-    dst: Path,
-    dt: float,
-    statistics: bool = False,
-    average_start: float = 0,
-) -> Path:
-    """The reference bed at a fixed time step far too large for it."""
-    case = reference_bed(foam, dst, 1000, dt, statistics, average_start)
-    control = "system/controlDict"
-    set_entry(foam, case, control, "writeInterval", "1000")
-    return case
+# The reference bed at a fixed time step far too large for it runs until the
+# guard stops it, within DIVERGENT_STEPS (written at the end only)
+DIVERGENT_STEPS = 1000
 
 
 def written_files(time_dir: Path) -> set[str]:
@@ -600,7 +591,7 @@ def test_divergence_guard_writes_a_complete_time(foam: Runner, tmp_path: Path) -
     complete time from latestTime.  Now it holds what a normal write holds,
     and the run restarts from it."""
     dt = 3e-3
-    case = divergent_bed(foam, tmp_path / "bed", dt)
+    case = reference_bed(foam, tmp_path / "bed", DIVERGENT_STEPS, dt)
     reference = copy_case(case, tmp_path / "reference")
     # a normal write of the same time: the same files
     _, last, expected = diverge_then_write_normally(foam, case, reference, dt)
@@ -634,8 +625,13 @@ def test_divergence_guard_writes_the_statistics_state(
     its first steps) a normal write holds no state of theirs (OpenFOAM's
     timeControl does not run them), and neither does the guard's."""
     dt = 3e-3
-    case = divergent_bed(
-        foam, tmp_path / "bed", dt, statistics=True, average_start=average_start
+    case = reference_bed(
+        foam,
+        tmp_path / "bed",
+        DIVERGENT_STEPS,
+        dt,
+        statistics=True,
+        average_start=average_start,
     )
     reference = copy_case(case, tmp_path / "reference")
     out, last, expected = diverge_then_write_normally(foam, case, reference, dt)
