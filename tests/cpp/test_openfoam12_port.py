@@ -525,6 +525,105 @@ def test_module_input_errors_are_fatal(
     assert "\nTime = " not in log
 
 
+def set_phase_pressure_form(case: Path, *entries: str) -> None:
+    """Entries after implicitPhasePressure in the phase-fraction solver
+    dictionary of system/fvSolution."""
+    path = case / "system/fvSolution"
+    text, n = re.subn(
+        r"^(\s*)(implicitPhasePressure\s+yes;)",
+        lambda m: m.group(1) + m.group(2) + "".join(m.group(1) + e for e in entries),
+        path.read_text(),
+        flags=re.M,
+    )
+    assert n == 1
+    path.write_text(text)
+
+
+def form_run(tmp_path: Path, form: str, delta_t: float, steps: int) -> Path:
+    case = tutorial(
+        tmp_path / f"{form}-{delta_t:g}",
+        statistics=False,
+        adjustTimeStep="no",
+        deltaT=f"{delta_t:g}",
+        writePrecision="15",
+    )
+    set_phase_pressure_form(case, f"implicitPhasePressureForm {form};")
+    end = f"{steps * delta_t:g}"
+    log = allrun(case, "-endTime", end, "-writeInterval", end)
+    assert f"implicit operator form {form}" in log
+    assert log.count("\nTime = ") == steps and "\nEnd\n" in log
+    return case / end
+
+
+# The two forms of the implicit phase-pressure operator (multiphaseEuler's
+# alpha_f rA_f max(pPrimef, 0), v1912's alpha_f (1 - alpha)_f (rA
+# max(pPrime, 0))_f) split the same phase-pressure flux differently into
+# an explicit and an implicit part.  They are not the same scheme as the
+# step goes to zero: the explicit part the stock solve takes out again is
+# alpha_f (linear) times the force flux that the phase flux carries with
+# the upwinded alpha, and the two tension cut-offs differ (face against
+# cell), both spatial, O(dx) differences.  Measured (tutorial, Gu N_Bo
+# 960, 0.1 ms from the packed bed): the largest alpha.particles difference
+# relative to its largest value 3.9e-3 at deltaT 1e-5 s, 6.0e-3 at 5e-6 s
+# (so no test of convergence in deltaT).
+FORM_STEPS = 10
+FORM_DIFFERENCE = (1e-4, 2e-2)
+
+
+def test_phase_pressure_form_two_phase_euler_foam(
+    of12_lib: Path, tmp_path: Path
+) -> None:
+    """implicitPhasePressureForm twoPhaseEulerFoam is selected and runs
+    (its cell pPrime rebuilt from copies of the stock sub-models passes
+    the module's own check against the stock pPrimef at the first use),
+    and moves the bed from the default form by a bounded amount."""
+    ends = {
+        form: form_run(tmp_path, form, 1e-5, FORM_STEPS)
+        for form in ("multiphaseEuler", "twoPhaseEulerFoam")
+    }
+    alphas = {
+        form: field(end.parent, end.name, "alpha.particles")
+        for form, end in ends.items()
+    }
+    log = (ends["twoPhaseEulerFoam"].parent / "log.foamRun").read_text()
+    assert "the rebuilt pPrime interpolates to the stock pPrimef within" in log
+    diff = rel_diff(alphas["multiphaseEuler"], alphas["twoPhaseEulerFoam"])
+    print("form difference (alpha.particles):", diff)
+    assert FORM_DIFFERENCE[0] < diff < FORM_DIFFERENCE[1]
+    # the comparison compares a bed under tension
+    tensile = internal_values(ends["twoPhaseEulerFoam"] / "pTensile.particles")
+    assert min(tensile) < 0
+
+
+@pytest.mark.parametrize(
+    ("entries", "message"),
+    [
+        (
+            ("implicitPhasePressureForm twoPhaseEuler;",),
+            "Entry 'implicitPhasePressureForm' = twoPhaseEuler in",
+        ),
+        (
+            ("implicitPhasePressure no;", "implicitPhasePressureForm multiphaseEuler;"),
+            "has no effect without 'implicitPhasePressure yes'",
+        ),
+    ],
+    ids=["misspelled", "without-implicit"],
+)
+def test_phase_pressure_form_errors_are_fatal(
+    of12_lib: Path, tmp_path: Path, entries: tuple[str, ...], message: str
+) -> None:
+    """A misspelled form, or a form the run would not use, is a fatal error
+    naming the entry and system/fvSolution before the first step."""
+    case = tutorial(tmp_path, statistics=False)
+    set_phase_pressure_form(case, *entries)
+    proc = of12("./Allrun", "-endTime", "1e-4", cwd=case, timeout=600)
+    assert proc.returncode != 0
+    log = (case / "log.foamRun").read_text()
+    assert message in log, log[-2000:]
+    assert "system/fvSolution" in log and "printStack" not in log
+    assert "\nTime = " not in log
+
+
 def test_divergence_guard_writes_the_last_good_time(
     of12_lib: Path, tmp_path: Path
 ) -> None:

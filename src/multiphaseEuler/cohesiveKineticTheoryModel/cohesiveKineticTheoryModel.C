@@ -30,7 +30,36 @@ makeMomentumTransportModel
 );
 
 
+const Foam::compat::Enum
+<
+    Foam::RASModels::cohesiveKineticTheoryModel::phasePressureForm
+>
+Foam::RASModels::cohesiveKineticTheoryModel::phasePressureFormNames
+({
+    { phasePressureForm::multiphaseEuler, "multiphaseEuler" },
+    { phasePressureForm::twoPhaseEulerFoam, "twoPhaseEulerFoam" },
+});
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+namespace
+{
+    //- As the stock pPrime(): no particle-pressure flux through
+    //  non-coupled boundaries
+    void zeroOnNonCoupledPatches(Foam::volScalarField& pPrime)
+    {
+        Foam::volScalarField::Boundary& bpPrime = pPrime.boundaryFieldRef();
+        forAll(bpPrime, patchi)
+        {
+            if (!bpPrime[patchi].coupled())
+            {
+                bpPrime[patchi] == 0;
+            }
+        }
+    }
+}
+
 
 Foam::volScalarField
 Foam::RASModels::cohesiveKineticTheoryModel::phaseField
@@ -210,6 +239,90 @@ void Foam::RASModels::cohesiveKineticTheoryModel::updateDiagnostics
 }
 
 
+Foam::tmp<Foam::volScalarField>
+Foam::RASModels::cohesiveKineticTheoryModel::stockPPrime() const
+{
+    const bool first = !radialModel_.valid();
+    if (first)
+    {
+        radialModel_ = kineticTheoryModels::radialModel::New(coeffDict_);
+        frictionalStressModel_ =
+            kineticTheoryModels::frictionalStressModel::New(coeffDict_);
+    }
+
+    // OpenFOAM-12's kineticTheoryModel::pPrime(), term for term
+    const volScalarField& alpha = alpha_;
+    const dimensionedScalar alphaMax("alphaMax", dimless, phase_.alphaMax());
+    tmp<volScalarField> tpPrime
+    (
+        volScalarField::New
+        (
+            IOobject::groupName("pPrime", U_.group()),
+            Theta()
+           *granularPressureModel_->granularPressureCoeffPrime
+            (
+                alpha,
+                radialModel_->g0(alpha, alphaMinFriction_, alphaMax),
+                radialModel_->g0prime(alpha, alphaMinFriction_, alphaMax),
+                phase_.rho(),
+                e_
+            )
+          + frictionalStressModel_->frictionalPressurePrime
+            (
+                phase_, alphaMinFriction_, alphaMax
+            )
+        )
+    );
+    zeroOnNonCoupledPatches(tpPrime.ref());
+
+    if (first)
+    {
+        // The copies are selected by the same entries, so they are the
+        // stock sub-models; that the cell value is the one the stock
+        // pPrimef() interpolates is checked rather than assumed
+        const surfaceScalarField stockf(kineticTheoryModel::pPrimef());
+        const surfaceScalarField rebuiltf(fvc::interpolate(tpPrime()));
+        const scalar diff =
+            gMax(mag(rebuiltf - stockf)().primitiveField());
+        const scalar scale =
+            max(gMax(mag(stockf)().primitiveField()), compat::vSmall);
+        Info<< "cohesiveKineticTheory: phase " << phase_.name()
+            << ", twoPhaseEulerFoam phase-pressure diffusivity: the rebuilt"
+            << " pPrime interpolates to the stock pPrimef within "
+            << diff/scale << " of max |pPrimef|" << endl;
+        if (diff > 1e-10*scale)
+        {
+            FatalErrorInFunction
+                << "The cell pPrime of phase " << phase_.name()
+                << " rebuilt from copies of the stock sub-models differs"
+                << " from the stock pPrimef by " << diff << " (max |pPrimef| "
+                << scale << "): cannot form the twoPhaseEulerFoam"
+                << " phase-pressure diffusivity" << exit(FatalError);
+        }
+    }
+
+    return tpPrime;
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::RASModels::cohesiveKineticTheoryModel::cohesivePPrime() const
+{
+    // Named as the stock pPrime so that the same interpolation scheme
+    // applies
+    tmp<volScalarField> tpPrimeCoh
+    (
+        volScalarField::New
+        (
+            IOobject::groupName("pPrime", U_.group()),
+            cohesionModel_->pressurePrime(max(alpha_, scalar(0)), sigmaC_)
+        )
+    );
+    zeroOnNonCoupledPatches(tpPrimeCoh.ref());
+    return tpPrimeCoh;
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::RASModels::cohesiveKineticTheoryModel::cohesiveKineticTheoryModel
@@ -257,6 +370,16 @@ Foam::RASModels::cohesiveKineticTheoryModel::cohesiveKineticTheoryModel
     lambdaCoh_(phaseField("lambdaCoh", dimArea/dimTime)),
     thetaSourceApplied_(false),
     phasePressureDiffusivity_(false),
+    phasePressureForm_(phasePressureForm::multiphaseEuler),
+    rAPtr_(nullptr),
+    radialModel_(),
+    frictionalStressModel_(),
+    alphaMinFriction_
+    (
+        "alphaMinFriction",
+        dimless,
+        compat::get<scalar>(coeffDict_, "alphaMinFriction")
+    ),
 
     tauYield_(phaseField("tauYield", dimPressure)),
     pTensile_(phaseField("pTensile", dimPressure)),
@@ -409,6 +532,45 @@ Foam::RASModels::cohesiveKineticTheoryModel::nut(const label patchi) const
 Foam::tmp<Foam::surfaceScalarField>
 Foam::RASModels::cohesiveKineticTheoryModel::pPrimef() const
 {
+    if
+    (
+        phasePressureDiffusivity_
+     && phasePressureForm_ == phasePressureForm::twoPhaseEulerFoam
+    )
+    {
+        // v1912's operator: alpha1_f alpha2_f (rA max(pPrime, 0))_f, with
+        // the cell pPrime interpolated after the product with 1/A; given
+        // as pPrimef to multiphaseEuler's alpha_f rA_f pPrimef (rA > 0)
+        if (!rAPtr_)
+        {
+            FatalErrorInFunction
+                << "The twoPhaseEulerFoam phase-pressure diffusivity of phase "
+                << phase_.name() << " was asked for without 1/A"
+                << abort(FatalError);
+        }
+        const volScalarField& rA = *rAPtr_;
+        tmp<volScalarField> tpPrime(stockPPrime());
+        if (cohesionModel_->active())
+        {
+            tpPrime.ref() += cohesivePPrime();
+        }
+        const volScalarField alphac
+        (
+            IOobject::groupName("alphac", U_.group()),
+            max(scalar(1) - alpha_, scalar(0))
+        );
+        return surfaceScalarField::New
+        (
+            IOobject::groupName("pPrimef", U_.group()),
+            fvc::interpolate(alphac)
+           *fvc::interpolate
+            (
+                rA*max(tpPrime(), dimensionedScalar(tpPrime().dimensions(), 0))
+            )
+           /fvc::interpolate(rA)
+        );
+    }
+
     tmp<surfaceScalarField> tpPrimef(kineticTheoryModel::pPrimef());
 
     if (!cohesionModel_->active())
@@ -416,23 +578,7 @@ Foam::RASModels::cohesiveKineticTheoryModel::pPrimef() const
         return tpPrimef;
     }
 
-    // Named as the stock pPrime so that the same interpolation scheme
-    // applies; no particle-pressure flux through non-coupled boundaries
-    volScalarField pPrimeCoh
-    (
-        IOobject::groupName("pPrime", U_.group()),
-        cohesionModel_->pressurePrime(max(alpha_, scalar(0)), sigmaC_)
-    );
-    volScalarField::Boundary& bpPrime = pPrimeCoh.boundaryFieldRef();
-    forAll(bpPrime, patchi)
-    {
-        if (!bpPrime[patchi].coupled())
-        {
-            bpPrime[patchi] == 0;
-        }
-    }
-
-    tpPrimef.ref() += fvc::interpolate(pPrimeCoh);
+    tpPrimef.ref() += fvc::interpolate(cohesivePPrime());
 
     if (phasePressureDiffusivity_)
     {

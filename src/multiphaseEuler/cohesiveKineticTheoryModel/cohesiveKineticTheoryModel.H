@@ -43,7 +43,12 @@ Description
       (same scheme name, zero on non-coupled patches); round-off from
       interpolating the sum.  Its non-negative part while the solver
       module cohesiveMultiphaseEuler solves the phase fractions
-      (setPhasePressureDiffusivity; the tension-stable phase pressure).
+      (setPhasePressureDiffusivity; the tension-stable phase pressure),
+      or in the twoPhaseEulerFoam form the face value that makes
+      multiphaseEuler's operator v1912's: from the cell pPrime, which the
+      stock model keeps private, rebuilt from copies of its radial and
+      frictional sub-models (selected by the same entries; checked once
+      against the stock pPrimef).
     - the Theta terms: the stock equation calls fvModels.source(alpha, rho,
       Theta) before it is relaxed and solved, so they are added by the
       fvModel cohesiveKineticTheorySource (constant/fvModels), which asks
@@ -110,6 +115,8 @@ SourceFiles
 
 #include "kineticTheoryModel.H"
 #include "cohesionModel.H"
+#include "radialModel.H"
+#include "frictionalStressModel.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -126,6 +133,28 @@ class cohesiveKineticTheoryModel
 :
     public kineticTheoryModel
 {
+public:
+
+    //- How pPrimef() forms the diffusivity of the implicit phase-pressure
+    //  operator, so that multiphaseEuler's alphaDByAf = alpha_f rA_f
+    //  pPrimef() is
+    //  - multiphaseEuler:   alpha_f rA_f max(pPrimef, 0), OpenFOAM-12's
+    //                       operator with the tensile part taken out;
+    //  - twoPhaseEulerFoam: alpha_f (1 - alpha)_f (rA max(pPrime, 0))_f,
+    //                       v1912's cohesiveTwoPhaseEulerFoam operator
+    //                       (twoPhaseSystem::solve: alpha1_f alpha2_f
+    //                       pPrimeByA, pPrimeByA interpolated from cells)
+    enum class phasePressureForm
+    {
+        multiphaseEuler,
+        twoPhaseEulerFoam
+    };
+
+    static const compat::Enum<phasePressureForm> phasePressureFormNames;
+
+
+private:
+
     // Private Data
 
         //- The particle phase (kineticTheoryModel's reference is private)
@@ -166,6 +195,20 @@ class cohesiveKineticTheoryModel
         //  operator (its non-negative part) rather than the force's?
         mutable bool phasePressureDiffusivity_;
 
+        //- The diffusivity's form, and this phase's 1/A of the momentum
+        //  equation (twoPhaseEulerFoam form), while it is on
+        mutable phasePressureForm phasePressureForm_;
+        mutable const volScalarField* rAPtr_;
+
+        //- Copies of the stock radial-distribution and frictional models
+        //  selected by the same entries (the base's are private), and the
+        //  stock alphaMinFriction, for the cell pPrime of the
+        //  twoPhaseEulerFoam form; made at its first use
+        mutable autoPtr<kineticTheoryModels::radialModel> radialModel_;
+        mutable autoPtr<kineticTheoryModels::frictionalStressModel>
+            frictionalStressModel_;
+        dimensionedScalar alphaMinFriction_;
+
         // Diagnostics
 
             volScalarField tauYield_;
@@ -185,6 +228,15 @@ class cohesiveKineticTheoryModel
 
 
     // Private Member Functions
+
+        //- The cell d p_s/d eps_s the stock pPrimef() interpolates (the
+        //  base's pPrime() is private): from the copied sub-models, checked
+        //  once against the stock pPrimef()
+        tmp<volScalarField> stockPPrime() const;
+
+        //- The cohesive part of the cell d p_s/d eps_s, zero on
+        //  non-coupled patches (no particle-pressure flux through them)
+        tmp<volScalarField> cohesivePPrime() const;
 
         //- A zero field of this phase named <name>.<phase>
         volScalarField phaseField
@@ -280,7 +332,7 @@ public:
         virtual tmp<scalarField> nut(const label patchi) const;
 
         //- Face d p_s/d eps_s including the cohesive part; while
-        //  setPhasePressureDiffusivity(true), its non-negative part
+        //  setPhasePressureDiffusivity, the diffusivity of that form
         virtual tmp<surfaceScalarField> pPrimef() const;
 
         //- Stress (kinematic), with the cohesive part of the bulk viscosity
@@ -294,15 +346,30 @@ public:
         virtual tmp<fvVectorMatrix> divDevTau(volVectorField& U) const;
 
         //- Make pPrimef() the diffusivity of the implicit phase-pressure
-        //  operator, max(pPrimef, 0) (on), or the phase-pressure force's
-        //  full value (off, the default).  multiphaseEuler takes both from
-        //  the one pPrimef(): the solver module cohesiveMultiphaseEuler
-        //  switches it on around its phase-fraction solve (the only use of
-        //  the diffusivity), so that tension stays explicit in the flux
-        //  and the implicit operator diagonally dominant.
-        void setPhasePressureDiffusivity(const bool on) const
+        //  operator in the given form (on), or the phase-pressure force's
+        //  full value (unset, the default).  rA, this phase's 1/A, is
+        //  needed by the twoPhaseEulerFoam form and must outlive the
+        //  unset.  multiphaseEuler takes both from the one pPrimef(): the
+        //  solver module cohesiveMultiphaseEuler sets it around its
+        //  phase-fraction solve (the only use of the diffusivity), so that
+        //  tension stays explicit in the flux and the implicit operator
+        //  diagonally dominant.
+        void setPhasePressureDiffusivity
+        (
+            const phasePressureForm form,
+            const volScalarField* rA
+        ) const
         {
-            phasePressureDiffusivity_ = on;
+            phasePressureDiffusivity_ = true;
+            phasePressureForm_ = form;
+            rAPtr_ = rA;
+        }
+
+        //- Back to the force's pPrimef()
+        void unsetPhasePressureDiffusivity() const
+        {
+            phasePressureDiffusivity_ = false;
+            rAPtr_ = nullptr;
         }
 
         //- The stock correct(), then the cohesive viscosity and diagnostics

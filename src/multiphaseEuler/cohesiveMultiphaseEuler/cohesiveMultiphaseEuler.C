@@ -148,6 +148,44 @@ Foam::scalar Foam::solvers::cohesiveMultiphaseEuler::tensionCoNum
 }
 
 
+void Foam::solvers::cohesiveMultiphaseEuler::readPhasePressureForms()
+{
+    typedef RASModels::cohesiveKineticTheoryModel model;
+
+    forAll(cohesiveModels_, i)
+    {
+        if (!cohesiveModels_[i])
+        {
+            continue;
+        }
+        const phaseModel& phase = movingPhases[i];
+        const dictionary& dict =
+            mesh.solution().solverDict(phase.volScalarField::name());
+
+        phasePressureForms_[i] = strictEntries::readChoice
+        (
+            dict, "implicitPhasePressureForm", model::phasePressureFormNames,
+            model::phasePressureForm::multiphaseEuler
+        );
+
+        // A form without the implicit operator would be silently unused
+        if
+        (
+            dict.found("implicitPhasePressureForm")
+         && !dict.lookupOrDefault<Switch>("implicitPhasePressure", false)
+        )
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'implicitPhasePressureForm' in " << dict.name()
+                << " has no effect without 'implicitPhasePressure yes' for "
+                << phase.volScalarField::name()
+                << " (remove it, or switch the implicit phase pressure on)"
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
 void Foam::solvers::cohesiveMultiphaseEuler::phasePressureDiffusivity
 (
     const bool on
@@ -155,9 +193,24 @@ void Foam::solvers::cohesiveMultiphaseEuler::phasePressureDiffusivity
 {
     forAll(cohesiveModels_, i)
     {
-        if (cohesiveModels_[i])
+        if (!cohesiveModels_[i])
         {
-            cohesiveModels_[i]->setPhasePressureDiffusivity(on);
+            continue;
+        }
+        if (on)
+        {
+            // rAs is empty before the first pressure corrector; then the
+            // stock phase-fraction solve forms no implicit operator
+            const label phasei = movingPhases[i].index();
+            cohesiveModels_[i]->setPhasePressureDiffusivity
+            (
+                phasePressureForms_[i],
+                rAs.size() > phasei && rAs.set(phasei) ? &rAs[phasei] : nullptr
+            );
+        }
+        else
+        {
+            cohesiveModels_[i]->unsetPhasePressureDiffusivity();
         }
     }
 }
@@ -170,6 +223,12 @@ Foam::solvers::cohesiveMultiphaseEuler::cohesiveMultiphaseEuler(fvMesh& mesh)
     multiphaseEuler(mesh),
     maxTensionCo_(0.5),
     cohesiveModels_(movingPhases.size(), nullptr),
+    phasePressureForms_
+    (
+        movingPhases.size(),
+        RASModels::cohesiveKineticTheoryModel::phasePressureForm::
+            multiphaseEuler
+    ),
     guard_(mesh, fluid)
 {
     readTimeControls();
@@ -188,8 +247,20 @@ Foam::solvers::cohesiveMultiphaseEuler::cohesiveMultiphaseEuler(fvMesh& mesh)
                 (
                     transport
                 );
+        }
+    }
+
+    readPhasePressureForms();
+
+    forAll(cohesiveModels_, i)
+    {
+        if (cohesiveModels_[i])
+        {
             Info<< "cohesiveMultiphaseEuler: tension-stable phase pressure"
-                << " of phase " << movingPhases[movingPhasei].name() << endl;
+                << " of phase " << movingPhases[i].name()
+                << ", implicit operator form "
+                << RASModels::cohesiveKineticTheoryModel::
+                   phasePressureFormNames[phasePressureForms_[i]] << endl;
         }
     }
 }
@@ -268,6 +339,7 @@ Foam::scalar Foam::solvers::cohesiveMultiphaseEuler::maxDeltaT() const
 void Foam::solvers::cohesiveMultiphaseEuler::preSolve()
 {
     readTimeControls();
+    readPhasePressureForms();
     multiphaseEuler::preSolve();
 }
 

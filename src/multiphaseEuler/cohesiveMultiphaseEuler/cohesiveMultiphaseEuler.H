@@ -46,11 +46,32 @@ Description
       deltaT, maxCo, maxDeltaT, maxTensionCo and writeInterval must be > 0,
       an error names the entry, system/controlDict and the range.
 
+    - the implicit operator's form, per cohesive phase, from the entry
+      implicitPhasePressureForm of its phase-fraction solver dictionary:
+      multiphaseEuler (default, alpha_f rA_f max(pPrimef, 0)) or
+      twoPhaseEulerFoam (v1912's cohesiveTwoPhaseEulerFoam operator,
+      alpha_f (1 - alpha)_f (rA max(pPrime, 0))_f, for comparisons with
+      v1912: docs/openfoam-12.md).  Both give the same total flux; they
+      differ in how much of it is implicit.
+
     Usage: foamRun -solver cohesiveMultiphaseEuler (loads
     libcohesiveMultiphaseEuler.so); controlDict as for multiphaseEuler plus
     \verbatim
         maxTensionCo    0.5;    // > 0
         divergenceGuard { alphaTolerance 1e-2; maxNonConverged 20; }
+    \endverbatim
+    and system/fvSolution
+    \verbatim
+        solvers
+        {
+            "alpha.*"
+            {
+                implicitPhasePressure     yes;
+                implicitPhasePressureForm multiphaseEuler; // or
+                                                // twoPhaseEulerFoam
+                ...
+            }
+        }
     \endverbatim
 
 SourceFiles
@@ -63,16 +84,12 @@ SourceFiles
 
 #include "multiphaseEuler.H"
 #include "divergenceGuard.H"
+#include "cohesiveKineticTheoryModel.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
 {
-namespace RASModels
-{
-    class cohesiveKineticTheoryModel;
-}
-
 namespace solvers
 {
 
@@ -92,6 +109,10 @@ class cohesiveMultiphaseEuler
         //- The moving phases' cohesive kinetic theories (the others: none)
         List<const RASModels::cohesiveKineticTheoryModel*> cohesiveModels_;
 
+        //- Their implicit phase-pressure operators' forms (fvSolution)
+        List<RASModels::cohesiveKineticTheoryModel::phasePressureForm>
+            phasePressureForms_;
+
         //- The divergence guard
         divergenceGuard guard_;
 
@@ -104,6 +125,10 @@ class cohesiveMultiphaseEuler
         //- The tension Courant number of the current time step, and the
         //  smallest pPrimef
         scalar tensionCoNum(scalar& minPPrimef) const;
+
+        //- Read and check each cohesive phase's implicitPhasePressureForm
+        //  (its phase-fraction solver dictionary of fvSolution)
+        void readPhasePressureForms();
 
         //- Switch the cohesive models' pPrimef to the diffusivity (on) or
         //  the force (off)
