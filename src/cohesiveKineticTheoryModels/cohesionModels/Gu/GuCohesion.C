@@ -5,10 +5,11 @@
 -------------------------------------------------------------------------------
 Provenance
     Gu, Ozel, Kolehmainen & Sundaresan (2019), J. Fluid Mech. 860, 318-349:
-    the cohesive closures, in the form restated by a public OpenFOAM
-    kinetic-theory code with a "Gu" cohesion model; Askarishahi, Salehi &
-    Radl (2022), Ind. Eng. Chem. Res.: their use for Geldart A/C powders
-    (capped jamming limit).
+    the cohesive closures, in the form restated by the public OpenFOAM
+    code blastFoam (Heylmun, Vonk & Brewer 2019, Synthetik Applied
+    Technologies; its kinetic theory's cohesion model Gu); Askarishahi,
+    Salehi & Radl (2022), Ind. Eng. Chem. Res.: their use for Geldart A/C
+    powders (capped jamming limit).
 \*---------------------------------------------------------------------------*/
 
 #include "GuCohesion.H"

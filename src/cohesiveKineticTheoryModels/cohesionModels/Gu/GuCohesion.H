@@ -5,10 +5,11 @@
 -------------------------------------------------------------------------------
 Provenance
     Gu, Ozel, Kolehmainen & Sundaresan (2019), J. Fluid Mech. 860, 318-349:
-    the cohesive closures, in the form restated by a public OpenFOAM
-    kinetic-theory code with a "Gu" cohesion model; Askarishahi, Salehi &
-    Radl (2022), Ind. Eng. Chem. Res.: their use for Geldart A/C powders
-    (capped jamming limit).
+    the cohesive closures, in the form restated by the public OpenFOAM
+    code blastFoam (Heylmun, Vonk & Brewer 2019, Synthetik Applied
+    Technologies; its kinetic theory's cohesion model Gu); Askarishahi,
+    Salehi & Radl (2022), Ind. Eng. Chem. Res.: their use for Geldart A/C
+    powders (capped jamming limit).
 -------------------------------------------------------------------------------
 Class
     Foam::kineticTheoryModels::cohesionModels::Gu
@@ -68,8 +69,8 @@ Description
     \f]
 
     What is published and what is ours: the structure of every closure
-    follows Gu et al. (2019) as restated by a public OpenFOAM kinetic-theory
-    code with a "Gu" cohesion model (the paper itself was not consulted,
+    follows Gu et al. (2019) as restated by blastFoam's kinetic-theory
+    cohesion model Gu (the paper itself was not consulted,
     see docs/model.md); the f_phi polynomial, the
     prefactor names and defaults are those of that restatement.  Project
     choices: the bounds delta and gammaDot_small, the derivative at the
