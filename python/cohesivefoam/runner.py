@@ -226,21 +226,8 @@ def can_decompose(case: Path) -> bool:
     return (case / "system/decomposeParDict").is_file()
 
 
-def _mesh_text(meshp: Path, depth: int = 0) -> str:
-    """The text of a meshParameters file with its ``#include`` files in place
-    (foamlib cannot parse their ``${resolutions.${resolution}.nx}``)."""
-    text = re.sub(r"//.*", "", meshp.read_text(errors="replace"))
-    text = re.sub(r"/\*.*?\*/", "", text, flags=re.DOTALL)
-
-    def include(m: re.Match[str]) -> str:
-        path = (meshp.parent / m.group(1)).resolve()
-        return _mesh_text(path, depth + 1) if depth < 3 and path.is_file() else ""
-
-    return re.sub(r'^\s*#include\s+"([^"]+)"', include, text, flags=re.MULTILINE)
-
-
 def _mesh_size(meshp: Path) -> int | None:
-    text = _mesh_text(meshp)
+    text = switches.mesh_parameters_text(meshp)
     top = {
         m.group(1): m.group(2).strip()
         for m in re.finditer(r"^(\w+)[ \t]+([^;\n]+);", text, flags=re.MULTILINE)

@@ -12,7 +12,12 @@ dictionary entry of the template case:
 - any other entry, given as ``FILE:KEY/KEY/...=V1,V2`` (the file relative
   to the template, the keys as foamDictionary's ``-entry`` spells them); it
   must exist in the template, and its values are the case's to check (the
-  solver's fatal error fails the point, with its message).
+  solver's fatal error fails the point, with its message);
+- the mesh (``resolution``, one of the template's ``resolutions`` in
+  ``system/meshParameters``).  That file is edited as text: foamlib cannot
+  parse its ``${resolutions.${resolution}.nx}`` (nor can it any file with
+  such nested variables; a FILE:KEY switch on one is refused with that
+  reason, not a traceback).
 
 A point's switches are part of its name (``..._u5_dissipationTerm-source``)
 and of its record (the ``switches`` column of ``regime-map.csv``).
@@ -27,12 +32,14 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from foamlib import FoamFile
+from foamlib import FoamFile, FoamFileDecodeError
 
 TURBULENCE_FILE = "constant/turbulenceProperties.particles"
 GU_COEFFS = ("RAS", "kineticTheoryCoeffs", "GuCoeffs")
 #: Placeholder for the study's parameters file (``--parameters-file``)
 PARAMETERS = "<parameters>"
+#: The cohesiveFluidisedBed tutorials' mesh choice (blockMeshDict reads it)
+MESH_PARAMETERS = "system/meshParameters"
 
 #: The drag laws of the tutorials' ``-drag`` (tutorials/cohesiveFluidisedBed/
 #: common/RunFunctions, ``dragLaws``; a test keeps the two lists equal)
@@ -63,6 +70,9 @@ class Switch:
     #: known switches may be added when the template leaves them out (the
     #: model's default applies there); others must exist
     may_add: bool = False
+    #: a top-level ``KEY value;`` line edited as text (a file foamlib cannot
+    #: parse); its valid values come from the template (check_template)
+    text: bool = False
 
     def check(self, value: str) -> str | float:
         """The value as written to the dictionary, or SwitchError."""
@@ -117,6 +127,7 @@ KNOWN: dict[str, Switch] = {
         _gu("lambertW", "winitzki", "exact"),
         Switch("specularity", PARAMETERS, ("specularity",), bounds=(0.0, 1.0)),
         Switch("dragModel", PARAMETERS, ("dragModel",), DRAG_LAWS),
+        Switch("resolution", MESH_PARAMETERS, ("resolution",), text=True),
     )
 }
 
@@ -130,6 +141,7 @@ class Setting:
     keys: tuple[str, ...]
     value: str | float
     may_add: bool = False
+    text: bool = False
 
     @property
     def label(self) -> str:
@@ -144,6 +156,7 @@ class Setting:
             "keys": list(self.keys),
             "value": self.value,
             "may_add": self.may_add,
+            "text": self.text,
         }
 
     @classmethod
@@ -155,6 +168,7 @@ class Setting:
             tuple(str(k) for k in data["keys"]),
             float(value) if isinstance(value, int | float) else str(value),
             bool(data.get("may_add", False)),
+            bool(data.get("text", False)),
         )
 
 
@@ -188,7 +202,12 @@ def parse_switch(spec: str) -> list[Setting]:
     out: list[Setting] = []
     for text in values:
         setting = Setting(
-            switch.name, switch.file, switch.keys, switch.check(text), switch.may_add
+            switch.name,
+            switch.file,
+            switch.keys,
+            switch.check(text),
+            switch.may_add,
+            switch.text,
         )
         if setting not in out:
             out.append(setting)
@@ -228,29 +247,88 @@ def check_template(
 ) -> None:
     """Every switched entry is in the template (or, for a known switch, its
     dictionary is): checked before the study writes anything."""
-    checked: set[tuple[str, tuple[str, ...]]] = set()
+    checked: set[tuple[str, tuple[str, ...], str | float]] = set()
     for variant in variants:
         for s in variant:
             rel = resolve_file(s, parameters_file)
-            if (rel, s.keys) in checked:
+            if (rel, s.keys, s.value) in checked:
                 continue
-            checked.add((rel, s.keys))
+            checked.add((rel, s.keys, s.value))
             path = template / rel
             if not path.is_file():
                 raise SwitchError(
                     f"--switch {s.name}: the template has no {rel} ({path})"
                 )
+            if s.text:
+                _check_text_entry(path, s)
+                continue
             f = FoamFile(path)
             wanted = s.keys[:-1] if s.may_add else s.keys
-            if wanted and wanted not in f:
+            try:
+                found = not wanted or wanted in f
+            except FoamFileDecodeError as err:
+                raise SwitchError(
+                    f"--switch {s.name}: foamlib cannot parse {path} "
+                    f"({str(err).splitlines()[0]}), so the study cannot set "
+                    "entries in it"
+                ) from None
+            if not found:
                 raise SwitchError(
                     f"--switch {s.name}: {path} has no entry {'/'.join(wanted)}"
                     " (the study only changes entries the case has)"
                 )
 
 
+def mesh_parameters_text(path: Path, depth: int = 0) -> str:
+    """The text of a meshParameters file without comments, its ``#include``
+    files in place (read as text: see the module's docstring)."""
+    text = re.sub(r"//.*", "", path.read_text(errors="replace"))
+    text = re.sub(r"/\*.*?\*/", "", text, flags=re.DOTALL)
+
+    def include(m: re.Match[str]) -> str:
+        inc = (path.parent / m.group(1)).resolve()
+        return (
+            mesh_parameters_text(inc, depth + 1) if depth < 3 and inc.is_file() else ""
+        )
+
+    return re.sub(r'^\s*#include\s+"([^"]+)"', include, text, flags=re.MULTILINE)
+
+
+def _top_entry(key: str) -> re.Pattern[str]:
+    """A top-level ``KEY value;`` line (at the start of a line)."""
+    return re.compile(rf"^({re.escape(key)})([ \t]+)([^;\n]*);", re.MULTILINE)
+
+
+def resolution_names(text: str) -> tuple[str, ...]:
+    """The sub-dictionary names of the ``resolutions`` block of a
+    meshParameters text (empty when there is none)."""
+    block = re.search(r"^resolutions\s*\{((?:[^{}]|\{[^{}]*\})*)\}", text, re.M)
+    if block is None:
+        return ()
+    return tuple(re.findall(r"(\w+)\s*\{", block.group(1)))
+
+
+def _check_text_entry(path: Path, s: Setting) -> None:
+    text = mesh_parameters_text(path)
+    key = s.keys[-1]
+    if len(s.keys) != 1 or len(_top_entry(key).findall(text)) != 1:
+        raise SwitchError(
+            f"--switch {s.name}: {path} has no single top-level entry {key}"
+        )
+    if s.name == "resolution":
+        names = resolution_names(text)
+        if str(s.value) not in names:
+            raise SwitchError(
+                f"--switch resolution: {s.value!r} is not one of the template's "
+                f"resolutions ({', '.join(names) or 'none'}, in {path})"
+            )
+
+
 def apply(case_file: Path, setting: Setting) -> None:
     """Set the entry in the case's (private) copy and read it back."""
+    if setting.text:
+        _apply_text(case_file, setting)
+        return
     f = FoamFile(case_file)
     with f:
         f[setting.keys] = setting.value
@@ -270,4 +348,25 @@ def apply(case_file: Path, setting: Setting) -> None:
         raise SwitchError(
             f"{case_file}: {'/'.join(setting.keys)} is {got!r} after setting it "
             f"to {setting.value!r}"
+        )
+
+
+def _apply_text(case_file: Path, setting: Setting) -> None:
+    """Replace the value of the one top-level ``KEY value;`` line of the
+    file, keeping the rest of it (comments included) as it is."""
+    pattern = _top_entry(setting.keys[-1])
+    text = case_file.read_text()
+    new, n = pattern.subn(
+        lambda m: f"{m.group(1)}{m.group(2)}{setting.value};", text, count=2
+    )
+    if n != 1:
+        raise SwitchError(
+            f"{case_file}: {n} top-level entries {setting.keys[-1]}, expected 1"
+        )
+    case_file.write_text(new)
+    got = pattern.findall(mesh_parameters_text(case_file))
+    if [g[2].strip() for g in got] != [str(setting.value)]:
+        raise SwitchError(
+            f"{case_file}: {setting.keys[-1]} is {got!r} after setting it to "
+            f"{setting.value!r}"
         )

@@ -237,6 +237,65 @@ def test_bad_switches_are_refused_before_anything_is_written(
     assert not (tmp_path / "regimeMap").exists()
 
 
+MESH_PARAMETERS = TOP / "tutorials/cohesiveFluidisedBed/liBed2D/system/meshParameters"
+
+
+@pytest.fixture()
+def meshed_template(template: Path) -> Path:
+    """The fake bed with the tutorials' system/meshParameters (which foamlib
+    cannot parse: ${resolutions.${resolution}.nx})."""
+    shutil.copy(MESH_PARAMETERS, template / "system/meshParameters")
+    return template
+
+
+def test_resolution_switch_sets_each_points_mesh(
+    tmp_path: Path, meshed_template: Path
+) -> None:
+    """--switch resolution=fine,coarse: each point's meshParameters differs
+    from the template's in that one line, comments kept; the template is
+    not written; resumed, every point is done."""
+    args = ("--switch", "resolution=fine,coarse", "--end-time", "0.2")
+    proc = regime_map(tmp_path, *args, template=meshed_template)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    original = MESH_PARAMETERS.read_text()
+    assert (meshed_template / "system/meshParameters").read_text() == original
+    before = re.findall(r"(?m)^resolution[ \t]+\w+;.*$", original)
+    assert len(before) == 1
+    for value in ("fine", "coarse"):
+        case = tmp_path / f"regimeMap/NBo48_aCoh0.01_u5_resolution-{value}"
+        text = (case / "system/meshParameters").read_text()
+        changed = [
+            (a, b)
+            for a, b in zip(original.splitlines(), text.splitlines(), strict=True)
+            if a != b
+        ]
+        if value == re.split(r"[ \t;]+", before[0])[1]:
+            assert changed == []
+        else:
+            assert len(changed) == 1 and changed[0][1].startswith(
+                f"resolution  {value};"
+            ), changed
+    again = regime_map(tmp_path, *args, template=meshed_template)
+    assert again.returncode == 0 and "2 points: 2 done" in again.stdout, again.stdout
+
+
+@pytest.mark.parametrize(
+    ("spec", "words"),
+    [
+        ("resolution=medium", ["'medium'", "coarse, fine, umf, preview"]),
+        ("system/meshParameters:nz=2", ["foamlib cannot parse", "meshParameters"]),
+    ],
+    ids=["unknown-resolution", "unparsable-file"],
+)
+def test_mesh_switch_errors(
+    tmp_path: Path, meshed_template: Path, spec: str, words: list[str]
+) -> None:
+    """Refused with one line before anything is written, no traceback."""
+    proc = regime_map(tmp_path, "--switch", spec, template=meshed_template)
+    one_line_error(proc, *words)
+    assert not (tmp_path / "regimeMap").exists()
+
+
 def test_a_known_switch_needs_its_dictionary(tmp_path: Path) -> None:
     """The fake bed has no turbulenceProperties.particles: refused."""
     proc = regime_map(tmp_path, "--switch", "yieldStressLimit=capped")
