@@ -226,13 +226,13 @@ def can_decompose(case: Path) -> bool:
     return (case / "system/decomposeParDict").is_file()
 
 
-def _mesh_size(meshp: Path) -> int | None:
+def _mesh_size(meshp: Path, resolution: str | None = None) -> int | None:
     text = switches.mesh_parameters_text(meshp)
     top = {
         m.group(1): m.group(2).strip()
         for m in re.finditer(r"^(\w+)[ \t]+([^;\n]+);", text, flags=re.MULTILINE)
     }
-    name = top.get("resolution")
+    name = resolution or top.get("resolution")
     if name is None:
         return None
     block = re.search(r"\b" + re.escape(name) + r"\s*\{([^}]*)\}", text)
@@ -248,12 +248,14 @@ def _mesh_size(meshp: Path) -> int | None:
     return math.prod(dims) if min(dims) > 0 else None
 
 
-def estimate_cells(template: Path) -> int | None:
+def estimate_cells(template: Path, resolution: str | None = None) -> int | None:
     """The template's cell count: its mesh (constant/polyMesh/owner), else
     nx * ny * nz of its ``system/meshParameters`` resolution (the
-    cohesiveFluidisedBed tutorials); None when it cannot tell."""
+    cohesiveFluidisedBed tutorials), or of ``resolution`` (a point's
+    ``resolution`` switch; the template's mesh does not count then); None
+    when it cannot tell."""
     owner = template / "constant/polyMesh/owner"
-    if owner.is_file():
+    if owner.is_file() and resolution is None:
         with owner.open("rb") as f:
             head = f.read(2048).decode(errors="replace")
         for word in head.split():
@@ -263,10 +265,22 @@ def estimate_cells(template: Path) -> int | None:
     meshp = template / "system/meshParameters"
     if meshp.is_file():
         try:
-            return _mesh_size(meshp)
+            return _mesh_size(meshp, resolution)
         except Exception:  # noqa: BLE001 - a dictionary foamlib cannot parse
             return None
     return None
+
+
+def study_cells(template: Path, points: Sequence[Point]) -> int | None:
+    """The largest point's cell count (estimate_cells, with each point's
+    ``resolution`` switch)."""
+    resolutions = {
+        next((str(x.value) for x in p.settings if x.name == "resolution"), None)
+        for p in points
+    } or {None}
+    counts = [estimate_cells(template, r) for r in resolutions]
+    known = [c for c in counts if c is not None]
+    return max(known) if known else None
 
 
 def available_cores() -> int:
@@ -552,7 +566,7 @@ class StudyRunner:
             self.layout = choose_layout(
                 len(s.points),
                 cores,
-                estimate_cells(s.template),
+                study_cells(s.template, s.points),
                 self.o.ranks,
                 can_decompose(s.template),
                 self.o.max_parallel,

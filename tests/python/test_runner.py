@@ -36,6 +36,7 @@ from cohesivefoam import (
     outputs,
     runner,
     study,
+    switches,
 )
 
 
@@ -615,6 +616,16 @@ def test_choose_layout_limits() -> None:
     assert runner.estimate_cells(study.DEFAULT_TEMPLATE) == 42 * 108
     pseudo = study.DEFAULT_TEMPLATE.parent / "liBedPseudo2D"
     assert runner.estimate_cells(pseudo) == 42 * 108 * 3
+    # a resolution switch: the points' own meshes, the largest deciding
+    assert runner.estimate_cells(study.DEFAULT_TEMPLATE, "fine") == 85 * 217
+    assert runner.estimate_cells(pseudo, "fine") == 85 * 217 * 5
+    points = [
+        study.Point(48, 0.05, 5, settings=tuple(switches.parse_switch(spec)))
+        for spec in ("resolution=fine", "resolution=preview")
+    ]
+    assert runner.study_cells(study.DEFAULT_TEMPLATE, points) == 85 * 217
+    plain = [study.Point(48, 0.05, 5)]
+    assert runner.study_cells(study.DEFAULT_TEMPLATE, plain) == 42 * 108
     assert runner.can_decompose(pseudo)
     # liBed2D's Allrun takes -np (runSolver: decomposePar, mpirun,
     # reconstructPar); an Allrun without it cannot be decomposed
