@@ -494,6 +494,17 @@ def test_max_tension_co_limits_the_step(of12_lib: Path, tmp_path: Path) -> None:
     assert max(co) > 0
 
 
+def assert_fatal_before_first_step(case: Path, message: str, file: str) -> None:
+    """The tutorial's run fails with the message, naming the file, before
+    its first time step and without a stack trace."""
+    proc = of12("./Allrun", "-endTime", "1e-4", cwd=case, timeout=600)
+    assert proc.returncode != 0
+    log = (case / "log.foamRun").read_text()
+    assert message in log, log[-2000:]
+    assert file in log and "printStack" not in log
+    assert "\nTime = " not in log
+
+
 @pytest.mark.parametrize(
     ("entry", "message"),
     [
@@ -517,12 +528,7 @@ def test_module_input_errors_are_fatal(
     control.write_text(
         control.read_text().replace("#includeIfPresent", f"{entry}\n#includeIfPresent")
     )
-    proc = of12("./Allrun", "-endTime", "1e-4", cwd=case, timeout=600)
-    assert proc.returncode != 0
-    log = (case / "log.foamRun").read_text()
-    assert message in log, log[-2000:]
-    assert "system/controlDict" in log and "printStack" not in log
-    assert "\nTime = " not in log
+    assert_fatal_before_first_step(case, message, "system/controlDict")
 
 
 def set_phase_pressure_form(case: Path, *entries: str) -> None:
@@ -616,12 +622,7 @@ def test_phase_pressure_form_errors_are_fatal(
     naming the entry and system/fvSolution before the first step."""
     case = tutorial(tmp_path, statistics=False)
     set_phase_pressure_form(case, *entries)
-    proc = of12("./Allrun", "-endTime", "1e-4", cwd=case, timeout=600)
-    assert proc.returncode != 0
-    log = (case / "log.foamRun").read_text()
-    assert message in log, log[-2000:]
-    assert "system/fvSolution" in log and "printStack" not in log
-    assert "\nTime = " not in log
+    assert_fatal_before_first_step(case, message, "system/fvSolution")
 
 
 def test_divergence_guard_writes_the_last_good_time(
