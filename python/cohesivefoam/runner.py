@@ -53,7 +53,6 @@ import asyncio
 import contextlib
 import math
 import os
-import re
 import shlex
 import shutil
 import signal
@@ -226,28 +225,6 @@ def can_decompose(case: Path) -> bool:
     return (case / "system/decomposeParDict").is_file()
 
 
-def _mesh_size(meshp: Path, resolution: str | None = None) -> int | None:
-    text = switches.mesh_parameters_text(meshp)
-    top = {
-        m.group(1): m.group(2).strip()
-        for m in re.finditer(r"^(\w+)[ \t]+([^;\n]+);", text, flags=re.MULTILINE)
-    }
-    name = resolution or top.get("resolution")
-    if name is None:
-        return None
-    block = re.search(r"\b" + re.escape(name) + r"\s*\{([^}]*)\}", text)
-    if block is None:
-        return None
-    sizes = dict(re.findall(r"(\w+)\s+(\d+)\s*;", block.group(1)))
-    nz_text = top.get("nz", "1")
-    nz = sizes.get("nDepth", "1") if "nDepth" in nz_text else nz_text
-    try:
-        dims = (int(sizes["nx"]), int(sizes["ny"]), int(nz))
-    except (KeyError, ValueError):
-        return None
-    return math.prod(dims) if min(dims) > 0 else None
-
-
 def estimate_cells(template: Path, resolution: str | None = None) -> int | None:
     """The template's cell count: its mesh (constant/polyMesh/owner), else
     nx * ny * nz of its ``system/meshParameters`` resolution (the
@@ -265,7 +242,7 @@ def estimate_cells(template: Path, resolution: str | None = None) -> int | None:
     meshp = template / "system/meshParameters"
     if meshp.is_file():
         try:
-            return _mesh_size(meshp, resolution)
+            return switches.mesh_size(meshp, resolution)
         except Exception:  # noqa: BLE001 - a dictionary foamlib cannot parse
             return None
     return None

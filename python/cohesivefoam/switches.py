@@ -296,27 +296,54 @@ def mesh_parameters_text(path: Path, depth: int = 0) -> str:
 
 def _top_entry(key: str) -> re.Pattern[str]:
     """A top-level ``KEY value;`` line (at the start of a line)."""
-    return re.compile(rf"^({re.escape(key)})([ \t]+)([^;\n]*);", re.MULTILINE)
+    return re.compile(rf"^({key})([ \t]+)([^;\n]*);", re.MULTILINE)
 
 
-def resolution_names(text: str) -> tuple[str, ...]:
-    """The sub-dictionary names of the ``resolutions`` block of a
-    meshParameters text (empty when there is none)."""
+def top_entries(text: str) -> dict[str, str]:
+    """The top-level ``KEY value;`` entries of a meshParameters text (the
+    last one of a key wins, as in OpenFOAM)."""
+    return {m.group(1): m.group(3).strip() for m in _top_entry(r"\w+").finditer(text)}
+
+
+def resolutions(text: str) -> dict[str, dict[str, str]]:
+    """The ``resolutions`` block of a meshParameters text: each resolution's
+    entries (``nx``, ``ny``, ``nDepth``); empty when there is none."""
     block = re.search(r"^resolutions\s*\{((?:[^{}]|\{[^{}]*\})*)\}", text, re.M)
     if block is None:
-        return ()
-    return tuple(re.findall(r"(\w+)\s*\{", block.group(1)))
+        return {}
+    return {
+        name: dict(re.findall(r"(\w+)\s+([^;\s]+)\s*;", body))
+        for name, body in re.findall(r"(\w+)\s*\{([^{}]*)\}", block.group(1))
+    }
+
+
+def mesh_size(path: Path, resolution: str | None = None) -> int | None:
+    """nx * ny * nz of a meshParameters file at its own resolution, or at
+    ``resolution``; None when the file does not say (nz may name the
+    resolution's nDepth, as liBedPseudo2D's does)."""
+    text = mesh_parameters_text(path)
+    top = top_entries(text)
+    sizes = resolutions(text).get(resolution or top.get("resolution", ""))
+    if sizes is None:
+        return None
+    nz_text = top.get("nz", "1")
+    nz = sizes.get("nDepth", "1") if "nDepth" in nz_text else nz_text
+    try:
+        dims = (int(sizes["nx"]), int(sizes["ny"]), int(nz))
+    except (KeyError, ValueError):
+        return None
+    return math.prod(dims) if min(dims) > 0 else None
 
 
 def _check_text_entry(path: Path, s: Setting) -> None:
     text = mesh_parameters_text(path)
     key = s.keys[-1]
-    if len(s.keys) != 1 or len(_top_entry(key).findall(text)) != 1:
+    if len(s.keys) != 1 or len(_top_entry(re.escape(key)).findall(text)) != 1:
         raise SwitchError(
             f"--switch {s.name}: {path} has no single top-level entry {key}"
         )
     if s.name == "resolution":
-        names = resolution_names(text)
+        names = tuple(resolutions(text))
         if str(s.value) not in names:
             raise SwitchError(
                 f"--switch resolution: {s.value!r} is not one of the template's "
@@ -354,7 +381,7 @@ def apply(case_file: Path, setting: Setting) -> None:
 def _apply_text(case_file: Path, setting: Setting) -> None:
     """Replace the value of the one top-level ``KEY value;`` line of the
     file, keeping the rest of it (comments included) as it is."""
-    pattern = _top_entry(setting.keys[-1])
+    pattern = _top_entry(re.escape(setting.keys[-1]))
     text = case_file.read_text()
     new, n = pattern.subn(
         lambda m: f"{m.group(1)}{m.group(2)}{setting.value};", text, count=2
