@@ -127,16 +127,26 @@ void Foam::kineticTheoryModels::cohesionModel::thetaSource
     const dimensionedScalar ThetaSmall("ThetaSmall", Theta.dimensions(), 1e-6);
     const volScalarField ThetaSqrt("sqrtTheta", sqrt(Theta));
 
-    const volScalarField tauY(tauYield(alpha, sigmaC));
-    const volScalarField K(dissipationCoeff(tauY, WbyX(Theta, rho, tauY), d));
+    // The alpha_coh,3 term's coefficient (not formed when the term is off)
+    const auto K = [&]()
+    {
+        const volScalarField tauY(tauYield(alpha, sigmaC));
+        return dissipationCoeff(tauY, WbyX(Theta, rho, tauY), d);
+    };
 
     // The work of the cohesive shear stress (>= 0): the mean flow's loss to
     // it, which becomes pseudo-thermal energy as the kinetic-collisional
-    // stress's does; in a bed that does not deform no bond is broken
-    const auto work = [&]()
+    // stress's does; in a bed that does not deform no bond is broken.
+    // Formed once, when a reading uses it
+    tmp<volScalarField> tWork;
+    if
+    (
+        cohesiveHeating()
+     || dissipationTerm() == dissipationTermType::boundedSource
+    )
     {
-        return tmp<volScalarField>((2.0*rho*nuCoh)*(dev(D) && D));
-    };
+        tWork = (2.0*rho*nuCoh)*(dev(D) && D);
+    }
 
     // The work of the cohesive pressure
     Su = -pressure(alpha, sigmaC)*tr(D);
@@ -146,17 +156,17 @@ void Foam::kineticTheoryModels::cohesionModel::thetaSource
     {
         case dissipationTermType::sink:
         {
-            Sp = -K/(ThetaSqrt + sqrt(ThetaSmall));
+            Sp = -K()/(ThetaSqrt + sqrt(ThetaSmall));
             break;
         }
         case dissipationTermType::source:
         {
-            Su.ref() += K*ThetaSqrt;
+            Su.ref() += K()*ThetaSqrt;
             break;
         }
         case dissipationTermType::boundedSource:
         {
-            Su.ref() += min(K*ThetaSqrt, work());
+            Su.ref() += min(K()*ThetaSqrt, tWork());
             break;
         }
         case dissipationTermType::off:
@@ -167,7 +177,7 @@ void Foam::kineticTheoryModels::cohesionModel::thetaSource
 
     if (cohesiveHeating())
     {
-        Su.ref() += work();
+        Su.ref() += tWork();
     }
 }
 
