@@ -1304,6 +1304,89 @@ def test_state_stored_at_every_case_write(
             )
 
 
+def test_end_of_run_written_off_the_write_grid(
+    site_foam: Runner, meshed_bed: Path, tmp_path: Path
+) -> None:
+    """controlDict writeAtEnd (default yes): the step that ends a run is
+    written, with the objects' state, when it is no write time.  The case
+    writes every 25 steps; run to step 30, then continued to step 60, it
+    ends at 0.012 s exactly as the uninterrupted run does, with the same
+    statistics.  writeAtEnd no is v1912's behaviour: steps 26 to 30 are lost
+    (before, a restarted study point lost its last 0.06 s this way)."""
+    functions = _own_write_interval_functions(25)
+    common = {
+        "writeControl": "timeStep",
+        "writeInterval": "25",
+        "writeFormat": "binary",
+        "libs": '("libcohesiveKineticTheoryModels.so")',
+    }
+    full = clone(meshed_bed, tmp_path / "full")
+    _cohesive_kinetic_theory(full)
+    set_control(full, functions, endTime="0.012", **common)
+    halves = clone(full, tmp_path / "halves")
+    stock = clone(full, tmp_path / "stock")
+    site_foam(["cohesiveTwoPhaseEulerFoam"], cwd=full, log="log.run")
+    assert (full / "0.012/uniform/functionObjects/functionObjectProperties").is_file()
+
+    set_control(halves, functions, endTime="0.006", **common)
+    site_foam(["cohesiveTwoPhaseEulerFoam"], cwd=halves, log="log.run1")
+    assert (halves / "0.006/uniform/functionObjects/functionObjectProperties").is_file()
+    set_control(halves, functions, endTime="0.012", startFrom="latestTime", **common)
+    site_foam(["cohesiveTwoPhaseEulerFoam"], cwd=halves, log="log.run2")
+    assert (halves / "0.012/alpha.particles").is_file()
+    _, rows = read_dat(out(halves, "shearYieldRatio", "F.dat", start="0.006"))
+    assert rows[-1][0] == "0.012"
+    assert rows[-1][2] == "60"
+    # the tolerances of test_state_stored_at_every_case_write (same flow)
+    for func in DAT_FILES:
+        ra = last_row(out(full, func, DAT_FILES[func][0]))
+        rb = last_row(out(halves, func, DAT_FILES[func][0], start="0.006"))
+        for key in ra:
+            moving = key.startswith(MOTION_COLUMNS)
+            rel = (1e-3 if key.endswith("_drift") else 1e-4) if moving else 1e-5
+            assert rb[key] == pytest.approx(ra[key], rel=rel, abs=1e-15), (
+                func,
+                key,
+            )
+
+    set_control(stock, functions, endTime="0.006", writeAtEnd="no", **common)
+    site_foam(["cohesiveTwoPhaseEulerFoam"], cwd=stock, log="log.run")
+    assert (stock / "0.005/alpha.particles").is_file()
+    assert not (stock / "0.006").exists()
+
+
+@pytest.mark.parametrize(
+    ("file", "entry"),
+    [("system/controlDict", "writeAtEnd"), ("system/fvSolution", "PIMPLE/solveEnergy")],
+    ids=["writeAtEnd", "solveEnergy"],
+)
+def test_switch_value_is_checked(
+    site_foam: Runner, meshed_bed: Path, tmp_path: Path, file: str, entry: str
+) -> None:
+    """The solver's own yes/no entries: any other word is a fatal error that
+    names the entry and its file (v1912's bool reader names only the file
+    and line), before the first step."""
+    case = clone(meshed_bed, tmp_path / "case")
+    _cohesive_kinetic_theory(case)
+    set_control(
+        case,
+        "",
+        endTime="0.0004",
+        libs='("libcohesiveKineticTheoryModels.so")',
+    )
+    site_foam(["foamDictionary", "-entry", entry, "-add", "sometimes", case / file])
+    proc = site_foam(
+        ["cohesiveTwoPhaseEulerFoam"], cwd=case, log="log.run", check=False
+    )
+    assert proc.returncode != 0
+    text = proc.stdout + proc.stderr
+    key = entry.split("/")[-1]
+    assert f"Entry '{key}' = sometimes" in text
+    assert file.split("/")[-1] in text
+    assert "valid are yes or no" in text
+    assert "Time = 0.0002" not in text
+
+
 @pytest.mark.slow
 def test_missing_state_is_an_error(
     site_foam: Runner, meshed_bed: Path, tmp_path: Path

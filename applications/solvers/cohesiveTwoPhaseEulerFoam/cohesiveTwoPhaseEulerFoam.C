@@ -57,6 +57,11 @@ Description
     (default 0.5) and maxDeltaT, with the stock growth damping; each step
     logs which one limited it.
 
+    End of the run (controlDict writeAtEnd, default yes): the step that
+    reaches endTime is written with the function objects' restart state
+    even when it is not a write time, so a run that started off the write
+    grid (a restart) or that writes by time step does not lose its end.
+
     Divergence guard (controlDict, optional sub-dictionary divergenceGuard):
     alpha outside [-alphaTolerance, alphaMax + alphaTolerance], a NaN/Inf in
     alpha, U, p, p_rgh or Theta, or the p_rgh solver failing to converge on
@@ -146,6 +151,7 @@ int main(int argc, char *argv[])
         #include "readCohesiveTimeControls.H"
         #include "CourantNos.H"
         #include "setCohesiveDeltaT.H"
+        #include "writeAtEnd.H"
 
         ++runTime;
         Info<< "Time = " << runTime.timeName() << nl << endl;

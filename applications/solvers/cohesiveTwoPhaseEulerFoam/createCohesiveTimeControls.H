@@ -5,11 +5,13 @@
 \*---------------------------------------------------------------------------*/
 
 // Time-step controls of cohesiveTwoPhaseEulerFoam: the stock ones
-// (adjustTimeStep, maxCo, maxDeltaT) plus maxAlphaCo and maxTensionCo
+// (adjustTimeStep, maxCo, maxDeltaT) plus maxAlphaCo, maxTensionCo and
+// writeAtEnd
 #include "createTimeControls.H"
 
 scalar maxAlphaCo(GREAT);
 scalar maxTensionCo(0.5);
+bool writeAtEnd(true);
 #include "readCohesiveTimeControls.H"
 
 // 1/|d| of each cell for the tension Courant number: half the sum of its face

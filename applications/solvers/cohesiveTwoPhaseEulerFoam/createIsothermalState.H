@@ -15,7 +15,7 @@
 // rho0).  Exact for the equations of state linear in p at fixed T.
 const bool solveEnergy
 (
-    pimple.dict().lookupOrDefault("solveEnergy", true)
+    strictEntries::readSwitch(pimple.dict(), "solveEnergy", true)
 );
 
 autoPtr<volScalarField> rhoIso1Ptr;

@@ -14,4 +14,9 @@ maxAlphaCo = runTime.controlDict().lookupOrDefault<scalar>("maxAlphaCo", GREAT);
 maxTensionCo =
     runTime.controlDict().lookupOrDefault<scalar>("maxTensionCo", 0.5);
 
+// Write the step that ends the run even when it is not a write time (see
+// writeAtEnd.H)
+writeAtEnd =
+    strictEntries::readSwitch(runTime.controlDict(), "writeAtEnd", true);
+
 #include "checkCohesiveTimeControls.H"

@@ -49,6 +49,7 @@ SourceFiles
 #include "dictionary.H"
 #include "OStringStream.H"
 #include "error.H"
+#include "Switch.H"
 #include "cohesiveFoamCompat.H"
 
 #include <algorithm>
@@ -324,6 +325,34 @@ inline EnumType readChoice
         FatalIOError<< exit(FatalIOError);
     }
     return names[value];
+}
+
+
+//- An optional yes/no entry (any word of OpenFOAM's Switch: yes/no,
+//  on/off, true/false, y/n, none); any other word is a FatalIOError naming
+//  the entry, its dictionary and the valid words (the dictionary's own bool
+//  reader names only the file and the line)
+inline bool readSwitch
+(
+    const dictionary& dict,
+    const word& key,
+    const bool deflt
+)
+{
+    word value;
+    if (!dict.readIfPresent(key, value))
+    {
+        return deflt;
+    }
+    const Switch choice(value, true);
+    if (!choice.valid())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' = " << value << " in " << dict.name()
+            << " is not valid: valid are yes or no (or on/off, true/false)"
+            << exit(FatalIOError);
+    }
+    return bool(choice);
 }
 
 
