@@ -561,24 +561,23 @@ def section_step(
     return peaks
 
 
-def section_scaling(
-    bench: Bench, mode: Mode, repeats: int, rows: list[Row], peaks_2d: dict[str, float]
-) -> None:
-    """2. Strong scaling of the pseudo-2D bed (and 4. its memory)."""
-    bench.say(f"scaling: pseudo-2D bed, {mode.scaling_resolution} mesh, preparing")
-    base = bench.work / "scaling"
+def _scaling_runs(
+    bench: Bench,
+    base: Path,
+    resolution: str,
+    pseudo: bool,
+    configs: Sequence[tuple[str, int, str]],
+    steps: int,
+    repeats: int,
+) -> tuple[int, dict[str, list[float]], list[float]]:
+    """Cell-steps per second (solver wall) of each (name, ranks, method) of
+    configs on one bed, repeats interleaved; the serial runs' peak RSS."""
     base.mkdir(parents=True, exist_ok=True)
     prepared, cells, start = _prepare_fixed_step_case(
-        bench, base / "prepared", mode.scaling_resolution, pseudo=True
+        bench, base / "prepared", resolution, pseudo=pseudo
     )
     variant = STEP_VARIANTS[-1]  # the production configuration: Gu + statistics
-    steps = mode.scaling_steps
     end = start + steps * FIXED_DELTA_T
-    configs: list[tuple[str, int, str]] = [
-        ("serial", 1, ""),
-        ("metis 2 ranks", 2, "metis"),
-        ("simple 2 ranks", 2, "simple"),
-    ]
     cases: dict[str, Path] = {}
     for name, n, method in configs:
         case = _variant_case(prepared, base / name.replace(" ", "-"), variant, end)
@@ -593,9 +592,10 @@ def section_scaling(
         cases[name] = case
     wall: dict[str, list[float]] = {c[0]: [] for c in configs}
     rss: list[float] = []
+    bed = "pseudo-2D" if pseudo else "2D"
     for rep in range(repeats):
         for name, n, _ in configs:
-            bench.say(f"scaling: {name}, repeat {rep + 1}/{repeats}")
+            bench.say(f"scaling: {bed} {name}, repeat {rep + 1}/{repeats}")
             case = cases[name]
             for stale in [*case.glob("[0-9]*"), *case.glob("processor*/[0-9]*")]:
                 if _is_time(stale.name) and float(stale.name) > start * (1 + 1e-9):
@@ -613,15 +613,22 @@ def section_scaling(
                 rss.append(
                     float(result.maxrss_bytes) if result.returncode == 0 else math.nan
                 )
-    note = (
-        f"{variant.name}; {steps} steps of {FIXED_DELTA_T:g} s after {WARMUP_STEPS} "
-        "warm-up steps; wall clock of the solver process (mpirun)"
-    )
+    return cells, wall, rss
+
+
+def _scaling_rows(
+    rows: list[Row],
+    label: str,
+    cells: int,
+    configs: Sequence[tuple[str, int, str]],
+    wall: dict[str, list[float]],
+    note: str,
+) -> None:
     for name, n, _ in configs:
         rows.append(
             Row(
                 "scaling",
-                f"pseudo-2D {mode.scaling_resolution} {name}",
+                f"{label} {name}",
                 "cell-steps/s (solver wall)",
                 "cell-steps/s",
                 cells,
@@ -635,7 +642,7 @@ def section_scaling(
             rows.append(
                 Row(
                     "scaling",
-                    f"pseudo-2D {mode.scaling_resolution} {name}",
+                    f"{label} {name}",
                     "parallel efficiency",
                     "-",
                     cells,
@@ -644,9 +651,45 @@ def section_scaling(
                         for a, b in zip(wall[name], wall["serial"], strict=True)
                     ],
                     target=f">= {TARGET_EFFICIENCY:.2f}",
-                    notes=f"speed-up over serial / {n}, paired by repeat",
+                    notes=f"speed-up over serial / {n}, paired by repeat; "
+                    f"{cells // n} cells per rank",
                 )
             )
+
+
+def section_scaling(
+    bench: Bench, mode: Mode, repeats: int, rows: list[Row], peaks_2d: dict[str, float]
+) -> None:
+    """2. Strong scaling of the 2D and the pseudo-2D bed (and 4. the
+    pseudo-2D bed's memory).  The 2D bed at 4 d_p is what the study tool's
+    MIN_CELLS_PER_RANK decides about (python/cohesivefoam/runner.py)."""
+    variant = STEP_VARIANTS[-1]
+    steps = mode.scaling_steps
+    note = (
+        f"{variant.name}; {steps} steps of {FIXED_DELTA_T:g} s after {WARMUP_STEPS} "
+        "warm-up steps; wall clock of the solver process (mpirun)"
+    )
+    resolution = mode.scaling_resolution
+    configs_2d: list[tuple[str, int, str]] = [
+        ("serial", 1, ""),
+        ("metis 2 ranks", 2, "metis"),
+    ]
+    bench.say(f"scaling: 2D bed, {resolution} mesh, preparing")
+    cells_2d_bed, wall_2d, _ = _scaling_runs(
+        bench, bench.work / "scaling-2D", resolution, False, configs_2d, steps, repeats
+    )
+    _scaling_rows(rows, f"2D {resolution}", cells_2d_bed, configs_2d, wall_2d, note)
+
+    configs: list[tuple[str, int, str]] = [
+        ("serial", 1, ""),
+        ("metis 2 ranks", 2, "metis"),
+        ("simple 2 ranks", 2, "simple"),
+    ]
+    bench.say(f"scaling: pseudo-2D bed, {resolution} mesh, preparing")
+    cells, wall, rss = _scaling_runs(
+        bench, bench.work / "scaling", resolution, True, configs, steps, repeats
+    )
+    _scaling_rows(rows, f"pseudo-2D {resolution}", cells, configs, wall, note)
     rows.append(
         Row(
             "memory",

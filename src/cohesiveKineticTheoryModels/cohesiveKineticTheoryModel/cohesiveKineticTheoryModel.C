@@ -28,7 +28,7 @@ Provenance
 #include "strictEntries.H"
 #include "frictionalCoeffsChecks.H"
 #include "restartState.H"
-#include "RtauLarge.H"
+#include "Rtau.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -432,11 +432,8 @@ void Foam::RASModels::cohesiveKineticTheoryModel::updateDiagnostics
         tauShear_ = muKT*gammaDot_;
     }
 
-    // tau_shear/tau_y, RtauLarge where there is no yield stress
-    const dimensionedScalar tauSmall("tauSmall", dimPressure, VSMALL);
-    Rtau_ =
-        pos(tauYield_)*min(tauShear_/max(tauYield_, tauSmall), RtauLarge)
-      + neg0(tauYield_)*RtauLarge;
+    // tau_shear/tau_y, RtauLarge where there is no yield stress (Rtau.H)
+    Rtau_ = Foam::Rtau(tauShear_, tauYield_);
 }
 
 

@@ -70,7 +70,7 @@ Description
         pCompressive  p_KT + force-chain pressure
         tauYield      tau_y
         tauShear      mu gammaDot, mu = mu_KT or mu_KT + mu_coh (shearStress)
-        Rtau          tau_shear/tau_y, RtauLarge (RtauLarge.H) where tau_y = 0
+        Rtau          tau_shear/tau_y, RtauLarge (Rtau.H) where tau_y = 0
         gammaDot      sqrt(2 S:S), S = dev(symm(grad U))
 
 Usage

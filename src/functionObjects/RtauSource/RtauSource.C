@@ -7,7 +7,7 @@
 #include "RtauSource.H"
 #include "cohesivePhaseFunctionObject.H"
 #include "strictEntries.H"
-#include "RtauLarge.H"
+#include "Rtau.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -128,21 +128,8 @@ Foam::functionObjects::RtauSource::field
         fo.getField<scalar>(tauYieldName_, "tauYield")
     );
 
-    // tau_yield <= 0 (no cohesion): a ratio beyond any bin (overflow)
-    const dimensionedScalar tauSmall
-    (
-        "tauSmall", tyield().dimensions(), compat::vSmall
-    );
-
-    return
-        tshear()/max(tyield(), tauSmall)
-      + pos0(tauSmall - tyield())
-       *dimensionedScalar
-        (
-            "large",
-            tshear().dimensions()/tauSmall.dimensions(),
-            RtauLarge
-        );
+    // tau_yield <= 0 (no cohesion): a ratio beyond any bin (Rtau.H)
+    return Foam::Rtau(tshear(), tyield());
 }
 
 

@@ -19,8 +19,8 @@ Description
     The field: the registered Rtau.<phase> (entry \c Rtau; kept up to date
     every time step by cohesiveKineticTheory), or, when both entries
     \c tauShear and \c tauYield are given, tauShear/tauYield formed from
-    those fields, RtauLarge (RtauLarge.H, the model's value) plus the ratio
-    where tauYield <= 0: in the overflow bin, never R_tau < 1.
+    those fields by the model's own formula (Rtau.H): RtauLarge where
+    tauYield <= 0, in the overflow bin, never R_tau < 1.
 
     The cells (entry \c RtauCells of the objects that compute F(R_tau < 1),
     read by readCells()):

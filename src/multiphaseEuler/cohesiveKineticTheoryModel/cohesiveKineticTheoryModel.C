@@ -16,7 +16,7 @@ Provenance
 #include "uniformDimensionedFields.H"
 #include "strictEntries.H"
 #include "frictionalCoeffsChecks.H"
-#include "RtauLarge.H"
+#include "Rtau.H"
 #include "addToRunTimeSelectionTable.H"
 #include "makePhaseCompressibleMomentumTransportModel.H"
 
@@ -231,11 +231,8 @@ void Foam::RASModels::cohesiveKineticTheoryModel::updateDiagnostics
         tauShear_ = muKT*gammaDot_;
     }
 
-    // tau_shear/tau_y, RtauLarge where there is no yield stress
-    const dimensionedScalar tauSmall("tauSmall", dimPressure, compat::vSmall);
-    Rtau_ =
-        pos(tauYield_)*min(tauShear_/max(tauYield_, tauSmall), RtauLarge)
-      + neg0(tauYield_)*RtauLarge;
+    // tau_shear/tau_y, RtauLarge where there is no yield stress (Rtau.H)
+    Rtau_ = Foam::Rtau(tauShear_, tauYield_);
 }
 
 
