@@ -1258,6 +1258,30 @@ def _cohesive_kinetic_theory(case: Path) -> None:
 
 
 @pytest.mark.slow
+def _assert_restart_continues(full: Path, halves: Path) -> None:
+    """The run restarted at 0.006 s ends at 0.012 s with all 60 samples and
+    the uninterrupted run's statistics.  The averages continue the stored
+    ones (the sample count is the signature of a lost state); the flow
+    itself restarts to the solver tolerances (not tightened here), which the
+    velocity variance, a small difference of velocities, magnifies to 4e-7
+    (measured), and the flux-measured solids' motion to 1.2e-5 (its
+    standard error) and 1.0e-4 (the drift of liftVelocity, a difference of
+    two halves' means)."""
+    _, rows = read_dat(out(halves, "shearYieldRatio", "F.dat", start="0.006"))
+    assert rows[-1][0] == "0.012"
+    assert rows[-1][2] == "60"
+    for func in DAT_FILES:
+        ra = last_row(out(full, func, DAT_FILES[func][0]))
+        rb = last_row(out(halves, func, DAT_FILES[func][0], start="0.006"))
+        for key in ra:
+            moving = key.startswith(MOTION_COLUMNS)
+            rel = (1e-3 if key.endswith("_drift") else 1e-4) if moving else 1e-5
+            assert rb[key] == pytest.approx(ra[key], rel=rel, abs=1e-15), (
+                func,
+                key,
+            )
+
+
 def test_state_stored_at_every_case_write(
     site_foam: Runner, meshed_bed: Path, tmp_path: Path
 ) -> None:
@@ -1283,25 +1307,7 @@ def test_state_stored_at_every_case_write(
     set_control(halves, functions, endTime="0.012", startFrom="latestTime", **common)
     site_foam(["cohesiveTwoPhaseEulerFoam"], cwd=halves, log="log.run2")
 
-    _, rows = read_dat(out(halves, "shearYieldRatio", "F.dat", start="0.006"))
-    assert rows[-1][0] == "0.012"
-    assert rows[-1][2] == "60"
-    # The averages continue the stored ones (the sample count above is the
-    # defect's signature); the flow itself restarts to the solver tolerances
-    # (not tightened here), which the velocity variance, a small difference
-    # of velocities, magnifies to 4e-7 (measured), and the flux-measured
-    # solids' motion to 1.2e-5 (its standard error) and 1.0e-4 (the drift
-    # of liftVelocity, a difference of two halves' means)
-    for func in DAT_FILES:
-        ra = last_row(out(full, func, DAT_FILES[func][0]))
-        rb = last_row(out(halves, func, DAT_FILES[func][0], start="0.006"))
-        for key in ra:
-            moving = key.startswith(MOTION_COLUMNS)
-            rel = (1e-3 if key.endswith("_drift") else 1e-4) if moving else 1e-5
-            assert rb[key] == pytest.approx(ra[key], rel=rel, abs=1e-15), (
-                func,
-                key,
-            )
+    _assert_restart_continues(full, halves)
 
 
 def test_end_of_run_written_off_the_write_grid(
@@ -1334,20 +1340,7 @@ def test_end_of_run_written_off_the_write_grid(
     set_control(halves, functions, endTime="0.012", startFrom="latestTime", **common)
     site_foam(["cohesiveTwoPhaseEulerFoam"], cwd=halves, log="log.run2")
     assert (halves / "0.012/alpha.particles").is_file()
-    _, rows = read_dat(out(halves, "shearYieldRatio", "F.dat", start="0.006"))
-    assert rows[-1][0] == "0.012"
-    assert rows[-1][2] == "60"
-    # the tolerances of test_state_stored_at_every_case_write (same flow)
-    for func in DAT_FILES:
-        ra = last_row(out(full, func, DAT_FILES[func][0]))
-        rb = last_row(out(halves, func, DAT_FILES[func][0], start="0.006"))
-        for key in ra:
-            moving = key.startswith(MOTION_COLUMNS)
-            rel = (1e-3 if key.endswith("_drift") else 1e-4) if moving else 1e-5
-            assert rb[key] == pytest.approx(ra[key], rel=rel, abs=1e-15), (
-                func,
-                key,
-            )
+    _assert_restart_continues(full, halves)
 
     set_control(stock, functions, endTime="0.006", writeAtEnd="no", **common)
     site_foam(["cohesiveTwoPhaseEulerFoam"], cwd=stock, log="log.run")
