@@ -129,10 +129,13 @@ class StudyOutcome:
 # Points at once, or ranks per point
 
 #: Fewest cells per MPI rank worth a rank: below it the halo exchange eats
-#: the gain (the 18 445-cell 2D bed at 4 d_p scales poorly past 2 ranks;
-#: bench/ measured 54 000 against 31 000 cell-steps/s on 2 ranks for the
-#: 92 225-cell pseudo-2D bed).  Project choice.
-MIN_CELLS_PER_RANK = 10_000
+#: the gain.  `bench/run --only scaling` (ninth session, 2 METIS ranks, 20
+#: steps with start-up): the 18 445-cell 2D bed at 4 d_p, 9 222 cells per
+#: rank, ran 1.55 times faster than serial (efficiency 0.77), the 92 225-cell
+#: pseudo-2D bed 1.93 times (0.96).  So a point whose ranks would have at
+#: least 9 000 cells gets them when its cores would otherwise idle.  Project
+#: choice (10 000 before, which kept the 4 d_p 2D bed on one rank).
+MIN_CELLS_PER_RANK = 9_000
 
 
 @dataclass(frozen=True)

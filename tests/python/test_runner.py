@@ -578,13 +578,13 @@ def test_bad_study_options_are_refused_before_anything_is_written(
     [
         (30, 2, 18445, None, True, (2, 1)),  # P >= C: concurrent points
         (2, 2, 18445, None, True, (2, 1)),
-        (1, 2, 18445, None, True, (1, 1)),  # 18 445 cells: 9 222 per rank is too few
-        (1, 2, 20000, None, True, (1, 2)),  # one point: both cores
+        (1, 2, 18445, None, True, (1, 2)),  # 18 445 cells: 9 222 per rank
+        (1, 2, 17999, None, True, (1, 1)),  # below 9 000 per rank: one rank
         (1, 8, 30000, None, True, (1, 3)),  # 30 000 cells: three ranks
         (1, 8, 92225, None, True, (1, 8)),  # pseudo-2D 4 d_p: 9 ranks' worth
         (2, 8, 92225, None, True, (2, 4)),
         (3, 8, 92225, None, True, (3, 2)),  # floor(8 / 3)
-        (1, 16, 92225, None, True, (1, 9)),  # capped at 10k cells per rank
+        (1, 16, 92225, None, True, (1, 10)),  # capped at 9 000 cells per rank
         (1, 8, None, None, True, (1, 8)),  # size unknown: not capped
         (1, 2, 92225, None, False, (1, 1)),  # serial template
         (4, 8, 4536, 2, True, (4, 2)),  # override wins over the cap
