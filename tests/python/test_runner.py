@@ -581,7 +581,7 @@ def test_bad_study_options_are_refused_before_anything_is_written(
         (1, 2, 18445, None, True, (1, 2)),  # 18 445 cells: 9 222 per rank
         (1, 2, 17999, None, True, (1, 1)),  # below 9 000 per rank: one rank
         (1, 8, 30000, None, True, (1, 3)),  # 30 000 cells: three ranks
-        (1, 8, 92225, None, True, (1, 8)),  # pseudo-2D 4 d_p: 9 ranks' worth
+        (1, 8, 92225, None, True, (1, 8)),  # pseudo-2D 4 d_p: 10 ranks' worth
         (2, 8, 92225, None, True, (2, 4)),
         (3, 8, 92225, None, True, (3, 2)),  # floor(8 / 3)
         (1, 16, 92225, None, True, (1, 10)),  # capped at 9 000 cells per rank
