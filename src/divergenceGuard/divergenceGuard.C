@@ -35,8 +35,8 @@ void Foam::divergenceGuard::read()
         );
     }
 
-    active_ = compat::getOrDefault<bool>(dict, "active", true);
-    writeLastGood_ = compat::getOrDefault<bool>(dict, "writeLastGood", true);
+    active_ = strictEntries::readSwitch(dict, "active", true);
+    writeLastGood_ = strictEntries::readSwitch(dict, "writeLastGood", true);
     alphaTolerance_ =
         readBounded(dict, "alphaTolerance", 1e-2, bounds::above(0));
     maxNonConverged_ =

@@ -1348,26 +1348,49 @@ def test_end_of_run_written_off_the_write_grid(
     assert not (stock / "0.006").exists()
 
 
+_BAD_RATIO = (
+    '    shearYieldRatio { #includeEtc "caseDicts/postProcessing/shearYieldRatio"'
+    " tauShear Theta.particles; tauYield nut.particles;"
+    " restartOnRestart sometimes; }"
+)
+
+
 @pytest.mark.parametrize(
-    ("file", "entry"),
-    [("system/controlDict", "writeAtEnd"), ("system/fvSolution", "PIMPLE/solveEnergy")],
-    ids=["writeAtEnd", "solveEnergy"],
+    ("file", "entry", "functions"),
+    [
+        ("system/controlDict", "writeAtEnd", ""),
+        ("system/fvSolution", "PIMPLE/solveEnergy", ""),
+        (
+            "constant/turbulenceProperties.particles",
+            "RAS/kineticTheoryCoeffs/writeDiagnostics",
+            "",
+        ),
+        ("system/controlDict", "restartOnRestart", _BAD_RATIO),
+    ],
+    ids=["writeAtEnd", "solveEnergy", "writeDiagnostics", "restartOnRestart"],
 )
 def test_switch_value_is_checked(
-    site_foam: Runner, meshed_bed: Path, tmp_path: Path, file: str, entry: str
+    site_foam: Runner,
+    meshed_bed: Path,
+    tmp_path: Path,
+    file: str,
+    entry: str,
+    functions: str,
 ) -> None:
-    """The solver's own yes/no entries: any other word is a fatal error that
-    names the entry and its file (v1912's bool reader names only the file
-    and line), before the first step."""
+    """The project's own yes/no entries (strictEntries::readSwitch, in the
+    solver, the model and the function objects): any other word is a fatal
+    error that names the entry and its file (v1912's bool reader names only
+    the file and line), before the first step."""
     case = clone(meshed_bed, tmp_path / "case")
     _cohesive_kinetic_theory(case)
     set_control(
         case,
-        "",
+        functions,
         endTime="0.0004",
         libs='("libcohesiveKineticTheoryModels.so")',
     )
-    site_foam(["foamDictionary", "-entry", entry, "-add", "sometimes", case / file])
+    if not functions:
+        site_foam(["foamDictionary", "-entry", entry, "-add", "sometimes", case / file])
     proc = site_foam(
         ["cohesiveTwoPhaseEulerFoam"], cwd=case, log="log.run", check=False
     )

@@ -489,7 +489,7 @@ Foam::RASModels::cohesiveKineticTheoryModel::cohesiveKineticTheoryModel
     maxNut_("maxNut", dimViscosity, 1000, coeffDict_),
     writeDiagnostics_
     (
-        coeffDict_.getOrDefault<Switch>("writeDiagnostics", false)
+        strictEntries::readSwitch(coeffDict_, "writeDiagnostics", false)
     ),
 
     Theta_
@@ -594,7 +594,7 @@ bool Foam::RASModels::cohesiveKineticTheoryModel::read()
     alphaMax_.readIfPresent(coeffDict());
     alphaMinFriction_.readIfPresent(coeffDict());
     writeDiagnostics_ =
-        coeffDict().getOrDefault<Switch>("writeDiagnostics", false);
+        strictEntries::readSwitch(coeffDict(), "writeDiagnostics", false);
     checkCoeffs();
 
     viscosityModel_->read();

@@ -533,8 +533,8 @@ bool Foam::functionObjects::agglomerates::read(const dictionary& dict)
             " (sizeMin)"
         );
     }
-    writeField_ = dict.lookupOrDefault<bool>("writeField", false);
-    writeRegions_ = dict.lookupOrDefault<bool>("writeRegions", true);
+    writeField_ = strictEntries::readSwitch(dict, "writeField", false);
+    writeRegions_ = strictEntries::readSwitch(dict, "writeRegions", true);
     dp_ = readDp(dict);
 
     if (sizeCounts_.size() != nSizeBins_ + 2)

@@ -437,7 +437,8 @@ bool Foam::functionObjects::cohesivePhaseFunctionObject::read
             << "): it will take no sample" << endl;
     }
 
-    restartOnRestart_ = dict.lookupOrDefault<bool>("restartOnRestart", false);
+    restartOnRestart_ =
+        strictEntries::readSwitch(dict, "restartOnRestart", false);
     writePrecision_ = strictEntries::readBoundedLabel
     (
         dict, "writePrecision", 12, strictEntries::bounds(1, false, 17, false)

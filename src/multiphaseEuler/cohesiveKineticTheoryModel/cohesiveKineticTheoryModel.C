@@ -351,7 +351,7 @@ Foam::RASModels::cohesiveKineticTheoryModel::cohesiveKineticTheoryModel
     ),
     writeDiagnostics_
     (
-        compat::getOrDefault<Switch>(coeffDict_, "writeDiagnostics", false)
+        strictEntries::readSwitch(coeffDict_, "writeDiagnostics", false)
     ),
 
     // the momentum equations of the first step after a restart need it
@@ -478,7 +478,7 @@ bool Foam::RASModels::cohesiveKineticTheoryModel::read()
         compat::getOrDefault<scalar>(coeffDict(), "maxNut", 1000);
     e_.value() = compat::get<scalar>(coeffDict(), "e");
     writeDiagnostics_ =
-        compat::getOrDefault<Switch>(coeffDict(), "writeDiagnostics", false);
+        strictEntries::readSwitch(coeffDict(), "writeDiagnostics", false);
     checkCoeffs();
 
     if (cohesionModel_.valid())

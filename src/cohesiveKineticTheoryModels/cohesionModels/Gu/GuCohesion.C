@@ -188,12 +188,12 @@ void Foam::kineticTheoryModels::cohesionModels::Gu::readCoeffs()
     (
         "shearStress", coeffs, shearStressType::kinetic
     );
-    scaleBulkViscosity_ = compat::getOrDefault<bool>
+    scaleBulkViscosity_ = strictEntries::readSwitch
     (
         coeffs, "scaleBulkViscosity", false
     );
     cohesiveHeating_ =
-        compat::getOrDefault<bool>(coeffs, "cohesiveHeating", false);
+        strictEntries::readSwitch(coeffs, "cohesiveHeating", false);
     dissipationTerm_ = dissipationTermTypeNames.getOrDefault
     (
         "dissipationTerm", coeffs, dissipationTermType::sink
