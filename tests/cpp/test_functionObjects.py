@@ -1379,8 +1379,9 @@ def test_switch_value_is_checked(
 ) -> None:
     """The project's own yes/no entries (strictEntries::readSwitch, in the
     solver, the model and the function objects): any other word is a fatal
-    error that names the entry and its file (v1912's bool reader names only
-    the file and line), before the first step."""
+    error in the form of the other entry checks, naming the entry, its file
+    and the valid words, before the first step (v1912's bool reader says
+    "Expected 'true/false', 'on/off' ... found sometimes")."""
     case = clone(meshed_bed, tmp_path / "case")
     _cohesive_kinetic_theory(case)
     set_control(

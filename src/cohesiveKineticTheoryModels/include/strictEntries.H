@@ -330,8 +330,9 @@ inline EnumType readChoice
 
 //- An optional yes/no entry (any word of OpenFOAM's Switch: yes/no,
 //  on/off, true/false, y/n, none); any other word is a FatalIOError naming
-//  the entry, its dictionary and the valid words (the dictionary's own bool
-//  reader names only the file and the line)
+//  the entry, its dictionary and the valid words in the form of the other
+//  checks here (v1912's own reader says "Expected 'true/false', 'on/off'
+//  ... found sometimes", the entry only as a suffix of the file's name)
 inline bool readSwitch
 (
     const dictionary& dict,
