@@ -49,6 +49,8 @@ class CaseResult:
     liftVelocity: float | None = None
     #: share of the samples with a gas channel through the bed (regime.dat)
     channelFraction: float | None = None
+    #: solids' centre-of-mass height over their solids height (regime.dat)
+    massCentreHeight: float | None = None
     Theta_mean: float | None = None
     variance_axial: float | None = None
     variance_lateral: float | None = None
@@ -298,10 +300,11 @@ def analyse_case(
             "bandFraction",
             "liftVelocity",
             "channelFraction",
+            "massCentreHeight",
         ):
             if name in last:
                 setattr(r, name, _finite(float(last[name])))
-        for name in ("liftVelocity", "channelFraction"):
+        for name in ("liftVelocity", "channelFraction", "massCentreHeight"):
             se = _finite(float(last.get(f"{name}_stdErr", "nan")))
             if se is not None:
                 r.standard_errors[name] = se
@@ -349,6 +352,7 @@ def analyse_case(
             bandFraction=r.bandFraction,
             liftVelocity=r.liftVelocity,
             channelFraction=r.channelFraction,
+            massCentreHeight=r.massCentreHeight,
         ),
         t,
     )

@@ -11,7 +11,9 @@ other function objects wrote; the C++
 this order:
 
 0. liftedPlug: ``liftVelocity >= liftVelocityMax`` (the bed rises out of
-   the domain as one body: no fluidization regime);
+   the domain as one body) or ``massCentreHeight >= massCentreHeightMax``
+   (the solids' centre of mass is as high as that of a bed that doubled its
+   packed height: it stands at the outlet): no fluidization regime;
 1. stationary: ``tensileCellFraction >= tensileFractionStationary``,
    ``meanSolidsSpeed <= speedMax`` and either ``channelFraction >=
    channelFractionMin`` (a gas channel from the distributor to the
@@ -74,6 +76,7 @@ class Thresholds:
     liftVelocityMax: float = 0.005
     channelFractionMin: float = 0.25
     alphaFixedBed: float = 0.5
+    massCentreHeightMax: float = 1.6
     alphaMin: float = 0.05
 
     #: valid range of each threshold, each end open or closed, as the
@@ -92,6 +95,7 @@ class Thresholds:
         "liftVelocityMax": (0.0, True, math.inf, True),
         "channelFractionMin": (0.0, False, 1.0, False),
         "alphaFixedBed": (0.0, True, 1.0, False),
+        "massCentreHeightMax": (0.0, True, math.inf, True),
         "alphaMin": (0.0, False, 1.0, True),
     }
 
@@ -156,6 +160,7 @@ class Evidence:
     bandFraction: float | None = None
     liftVelocity: float | None = None
     channelFraction: float | None = None
+    massCentreHeight: float | None = None
 
 
 @dataclass
@@ -200,6 +205,12 @@ def classify(
         )
     else:
         why_lift = f"liftVelocity = {lift:.4g} < {t.liftVelocityMax:g}"
+    up, why_up = _at_least(
+        "massCentreHeight", e.massCentreHeight, t.massCentreHeightMax
+    )
+    if up:
+        return Classification("liftedPlug", [why_up])
+    why_lift = f"{why_lift}; {why_up}"
     speed = None if e.meanSolidsSpeed is None else abs(e.meanSolidsSpeed)
     at_rest, why_rest = _at_most("meanSolidsSpeed", speed, t.speedMax)
 

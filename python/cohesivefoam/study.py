@@ -860,6 +860,7 @@ CSV_COLUMNS = (
     "bandFraction",
     "liftVelocity",
     "channelFraction",
+    "massCentreHeight",
 )
 
 

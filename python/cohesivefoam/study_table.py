@@ -35,6 +35,7 @@ COLUMNS: tuple[tuple[str, str, str | None], ...] = (
     ("band fraction", "bandFraction", None),
     ("lift [m/s]", "liftVelocity", "liftVelocity_stdErr"),
     ("channelled", "channelFraction", "channelFraction_stdErr"),
+    ("centre height", "massCentreHeight", "massCentreHeight_stdErr"),
 )
 
 

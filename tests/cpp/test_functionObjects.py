@@ -476,6 +476,46 @@ def test_regime_classes(
     assert lift == pytest.approx(u[1], rel=1e-10, abs=1e-15)
     assert float(rows[-1][header.index("bandFraction")]) == 1.0
     assert float(rows[-1][header.index("channelFraction")]) == 0.0
+    # a uniform bed from the distributor (y = 0) to the top: its centre of
+    # mass at half the height, its solids height eps_s times the height
+    height = float(rows[-1][header.index("massCentreHeight")])
+    assert height == pytest.approx(1 / (2 * alpha), rel=1e-10)
+
+
+def test_a_bed_standing_at_the_outlet_is_a_lifted_plug(
+    site_foam: Runner, meshed_bed: Path, tmp_path: Path
+) -> None:
+    """massCentreHeight: the solids' centre-of-mass height over their
+    solids height.  A bed at rest against the outlet (eps_s 0.6 in the top
+    60 of the 200 rows of 5 mm, nothing below: the plug of the N_Bo 3840
+    runs once it has reached the outlet) has liftVelocity 0, and only its
+    height tells it from a stationary bed; a uniform bed at rest (eps_s 0.5,
+    1/(2 eps_s) = 1) is not lifted."""
+    case = clone(meshed_bed, tmp_path / "outlet")
+    rows_up = np.arange(NCELLS) >= 140 * 30  # blockMesh (30 200 1): x fastest
+    plug = np.where(rows_up, 0.6, 0.0)
+    for t, alpha in (("1", 0.5), ("2", plug)):
+        write_solids(case, t, alpha, [0, 0, 0])
+        write_field(case, t, "Rtau.particles", 0.5)
+        write_field(case, t, "pTensile.particles", -1.0, "[1 -1 -2 0 0 0 0]")
+        write_field(case, t, "pCompressive.particles", 4.0, "[1 -1 -2 0 0 0 0]")
+    # the plug's centre of mass at 0.85 m, its solids height 0.6 x 0.3 m
+    up = 0.85 / (0.6 * 0.3)
+    for func, regimes_seen in (
+        ("fluidizationRegime", ["stationary", "liftedPlug"]),
+        # just above the two samples' mean: still a stationary bed
+        (
+            f"fluidizationRegime(massCentreHeightMax={(1 + up) / 2 * 1.001!r})",
+            ["stationary", "stationary"],
+        ),
+    ):
+        post(site_foam, case, func)
+        header, rows = read_dat(out(case, func, "regime.dat"))
+        assert [r[1] for r in rows] == regimes_seen
+        heights = [float(r[header.index("massCentreHeight")]) for r in rows]
+        assert heights == pytest.approx([1.0, (1 + up) / 2], rel=1e-10)
+        lift = float(rows[-1][header.index("liftVelocity")])
+        assert lift == 0.0
 
 
 @pytest.mark.parametrize(
@@ -1608,6 +1648,11 @@ def test_configuration_errors(
             "fluidizationRegime",
             "alphaFixedBed 0;",
             "valid is alphaFixedBed > 0 and alphaFixedBed <= 1",
+        ),
+        (
+            "fluidizationRegime",
+            "massCentreHeightMax 0;",
+            "valid is massCentreHeightMax > 0 and finite",
         ),
         (
             "bedStatistics",

@@ -217,6 +217,24 @@ def test_classifier_lifted_plug_comes_first() -> None:
         Thresholds(bandWidth=0.025)
 
 
+def test_classifier_a_bed_standing_at_the_outlet_is_a_lifted_plug() -> None:
+    """A bed whose solids' centre of mass stands at massCentreHeightMax
+    solids heights or higher is a liftedPlug (inclusive), at rest or not;
+    just under it, or not measured, the rest of the rule decides."""
+    high = T.massCentreHeightMax
+    for bed in (UNIFORM, BUBBLY):
+        at = classify(Evidence(F_Rtau_lt_1=1.0, **dict(bed, massCentreHeight=high)))
+        assert at.regime == "liftedPlug", at.reasons
+        assert any("massCentreHeight" in r for r in at.reasons)
+        below = dict(bed, massCentreHeight=down(high))
+        assert classify(Evidence(F_Rtau_lt_1=1.0, **below)).regime != "liftedPlug"
+    none = classify(Evidence(F_Rtau_lt_1=1.0, **UNIFORM))
+    assert none.regime == "bubblelessExpansion"
+    assert any("massCentreHeight not measured" in r for r in none.reasons)
+    with pytest.raises(regimes.ThresholdError, match="massCentreHeightMax > 0"):
+        Thresholds(massCentreHeightMax=0.0)
+
+
 @pytest.mark.parametrize(
     ("name", "bad", "good", "valid"),
     [

@@ -61,6 +61,10 @@ Foam::functionObjects::fluidizationRegime::currentEvidence() const
     e.bandFraction = bandFraction();
     e.liftVelocity = liftBatches_.value();
     e.channelFraction = channelBatches_.value();
+    e.massCentreHeight =
+        heightBatches_.nSamples() > 0
+      ? heightBatches_.value()
+      : std::numeric_limits<scalar>::quiet_NaN();
     return e;
 }
 
@@ -95,8 +99,13 @@ Foam::functionObjects::fluidizationRegime::classify
     const evidence& e
 ) const
 {
-    // First: a bed rising out of the domain is in no fluidization regime
-    if (e.liftVelocity >= liftVelocityMax_)
+    // First: a bed rising out of the domain, or already up there, is in no
+    // fluidization regime (a NaN height, no distributor area, meets nothing)
+    if
+    (
+        e.liftVelocity >= liftVelocityMax_
+     || e.massCentreHeight >= massCentreHeightMax_
+    )
     {
         return regime::liftedPlug;
     }
@@ -277,9 +286,12 @@ Foam::functionObjects::fluidizationRegime::fluidizationRegime
     channelAlpha_(0.2),
     channelFractionMin_(0.25),
     alphaFixedBed_(0.5),
+    massCentreHeightMax_(1.6),
     distributorPatches_(),
     outletPatches_(),
     up_(Zero),
+    distributorHeight_(0),
+    distributorArea_(0),
     alphaHistogram_(label(std::round(1/binWidth)), Zero),
     alphaMean_(0),
     alphaM2_(0),
@@ -290,6 +302,7 @@ Foam::functionObjects::fluidizationRegime::fluidizationRegime
     tensileBatches_(),
     liftBatches_(),
     channelBatches_(),
+    heightBatches_(),
     windowStart_(-1),
     lastRegime_(-1)
 {
@@ -315,6 +328,7 @@ Foam::functionObjects::fluidizationRegime::fluidizationRegime
         // them afresh (readBatchState warns for liftBatches)
         readBatchState("liftBatches", liftBatches_);
         readBatchState("channelBatches", channelBatches_);
+        readBatchState("heightBatches", heightBatches_);
         if (foundProperty("alphaHistogram"))
         {
             const scalarList h(getProperty<scalarList>("alphaHistogram"));
@@ -408,9 +422,28 @@ bool Foam::functionObjects::fluidizationRegime::read(const dictionary& dict)
     );
     alphaFixedBed_ =
         readBounded(dict, "alphaFixedBed", 0.5, bounds(0, true, 1, false));
+    massCentreHeightMax_ = readBounded
+    (
+        dict, "massCentreHeightMax", 1.6, bounds::finiteAbove(0)
+    );
     distributorPatches_ = readPatches(dict, "distributorPatches", "inlet");
     outletPatches_ = readPatches(dict, "outletPatches", "outlet");
     up_ = upDirection();
+
+    // Where the bed stands: the distributor's area and its area-weighted
+    // mean height along up_ (the mesh does not move)
+    distributorArea_ = 0;
+    scalar areaHeight = 0;
+    for (const label patchi : distributorPatches_.toc())
+    {
+        const fvPatch& patch = mesh_.boundary()[patchi];
+        distributorArea_ += sum(patch.magSf());
+        areaHeight += sum(patch.magSf()*(patch.Cf() & up_));
+    }
+    reduce(distributorArea_, sumOp<scalar>());
+    reduce(areaHeight, sumOp<scalar>());
+    distributorHeight_ =
+        distributorArea_ > compat::vSmall ? areaHeight/distributorArea_ : 0;
 
     wordList own
     ({
@@ -418,8 +451,8 @@ bool Foam::functionObjects::fluidizationRegime::read(const dictionary& dict)
         "alphaSpreadMax", "alphaDifferenceMax", "speedMax",
         "tensileFractionStationary", "RtauCells", "bandWidth",
         "bandFractionMin", "liftVelocityMax", "upDirection", "channelAlpha",
-        "channelFractionMin", "alphaFixedBed", "distributorPatches",
-        "outletPatches"
+        "channelFractionMin", "alphaFixedBed", "massCentreHeightMax",
+        "distributorPatches", "outletPatches"
     });
     own.append(bedSampler::entries());
     own.append(solidsMotion::entries());
@@ -518,6 +551,17 @@ void Foam::functionObjects::fluidizationRegime::sample()
 
     const scalar channel = channelled(alpha) ? 1 : 0;
 
+    // The solids' centre of mass above the distributor over the height the
+    // same solids fill at eps_s = 1 on the distributor's area
+    const scalar solidsHeight =
+        distributorArea_ > compat::vSmall ? liftDen/distributorArea_ : 0;
+    const scalar centreHeight =
+        liftDen > compat::vSmall
+      ? gSum(alphaV*((mesh_.C().primitiveField() & up_) - distributorHeight_))
+       /liftDen
+      : 0;
+    const bool heightDefined = solidsHeight > compat::vSmall;
+
     nSamples_ += 1;
 
     FBatches_.add(nBelowOne, nSampled);
@@ -527,6 +571,10 @@ void Foam::functionObjects::fluidizationRegime::sample()
     tensileBatches_.add(nTensile, nBed);
     liftBatches_.add(liftNum, liftDen);
     channelBatches_.add(channel, 1);
+    if (heightDefined)
+    {
+        heightBatches_.add(centreHeight/solidsHeight, 1);
+    }
     if (windowStart_ < 0)
     {
         windowStart_ = time().value();
@@ -551,7 +599,8 @@ void Foam::functionObjects::fluidizationRegime::sample()
         << " tensileCellFraction = " << e.tensileCellFraction
         << " bandFraction = " << e.bandFraction
         << " liftVelocity = " << e.liftVelocity
-        << " channelFraction = " << e.channelFraction << endl;
+        << " channelFraction = " << e.channelFraction
+        << " massCentreHeight = " << e.massCentreHeight << endl;
 
     if (Pstream::master())
     {
@@ -568,7 +617,8 @@ void Foam::functionObjects::fluidizationRegime::sample()
                 " meanSolidsSpeed_drift tensileCellFraction_drift"
                 " bandFraction liftVelocity liftVelocity_stdErr"
                 " liftVelocity_drift channelFraction channelFraction_stdErr"
-                " channelFraction_drift"
+                " channelFraction_drift massCentreHeight"
+                " massCentreHeight_stdErr massCentreHeight_drift"
             );
         }
 
@@ -598,7 +648,10 @@ void Foam::functionObjects::fluidizationRegime::sample()
             << ' ' << liftBatches_.drift()
             << ' ' << e.channelFraction
             << ' ' << channelBatches_.standardError()
-            << ' ' << channelBatches_.drift() << endl;
+            << ' ' << channelBatches_.drift()
+            << ' ' << e.massCentreHeight
+            << ' ' << heightBatches_.standardError()
+            << ' ' << heightBatches_.drift() << endl;
     }
 }
 
@@ -626,6 +679,7 @@ void Foam::functionObjects::fluidizationRegime::writeState()
     setPreciseProperty("tensileBatches", tensileBatches_.state());
     setPreciseProperty("liftBatches", liftBatches_.state());
     setPreciseProperty("channelBatches", channelBatches_.state());
+    setPreciseProperty("heightBatches", heightBatches_.state());
     setPreciseProperty("alphaHistogram", alphaHistogram_);
 }
 

@@ -43,8 +43,10 @@ Description
 
           bandFraction liftVelocity liftVelocity_stdErr liftVelocity_drift
           channelFraction channelFraction_stdErr channelFraction_drift
+          massCentreHeight massCentreHeight_stdErr massCentreHeight_drift
 
-    (added after the columns above, so that their positions stay).
+    (each group added after the columns above, so that their positions
+    stay).
 
     The statistics are recomputed here (not taken from the other objects,
     which may be absent or configured differently); a few field passes per
@@ -86,11 +88,21 @@ Description
       patch and a cell next to an outletPatches patch.  A bed held still on
       the distributor at u > u_mf passes the gas through such a channel:
       without one the excess pressure drop lifts it (liftedPlug) or
-      fluidizes it.
+      fluidizes it;
+    - massCentreHeight: the height of the solids' centre of mass above the
+      distributor (the area-weighted mean height of the distributorPatches)
+      over the solids height h_s = sum(eps_s V)/A, the height the same
+      solids would fill at eps_s = 1 on the distributor's area A, averaged
+      over the samples.  A bed standing on the distributor at uniform eps_s
+      has 1/(2 eps_s): 0.79 packed at 0.63, 1.6 only once it has doubled
+      its packed height.  A plug pushed against the outlet has stopped
+      rising (liftVelocity about 0) but stays up there: this is what tells
+      it.
 
     Decision rule, applied in this order to the running values:
 
-    0. liftedPlug           if liftVelocity >= liftVelocityMax;
+    0. liftedPlug           if liftVelocity >= liftVelocityMax
+                            or massCentreHeight >= massCentreHeightMax;
     1. stationary           if (tensileCellFraction >= tensileFractionStationary
                                 or F >= FBubbleless)
                             and meanSolidsSpeed <= speedMax
@@ -112,7 +124,13 @@ Description
     (the pooled spread counts the bed surface: 0.034 in that still bed);
     liftVelocityMax 0.005 m/s (the lifting plugs: 0.020 to 0.029 m/s over
     1 to 3 s; the beds that stayed: -0.007 to +0.005 m/s, the upper end a
-    partly lifted (960, 0.05) bed, just under the threshold).
+    partly lifted (960, 0.05) bed, just under the threshold);
+    massCentreHeightMax 1.6 (the saved fields of 55 runs at 8 and 4 d_p,
+    means over 1 to 3 or 6 s: bubbling and clustering beds 0.81 to 1.35,
+    at most 1.44 at any saved time; a partly lifted (960, 0.01) bed 1.46;
+    packed beds 0.79 to 0.87; plugs 1.81 to 2.53.  The plugs of N_Bo 3840
+    rise until about 3 s, then stay at the outlet with liftVelocity about
+    0).
 
     The study's stationary bed is not fluidized: the gas bypasses it
     through channels, or it sits on the distributor as one body.  A still
@@ -142,15 +160,16 @@ Description
     entry names); docs/reference-case.md gives the study's criteria.
 
     Restart: the running sums, each once, in the function-object state:
-    the seven batch-means states (FBatches, alphaBedBatches, ...,
-    liftBatches, channelBatches; their sums are those of the averages),
+    the eight batch-means states (FBatches, alphaBedBatches, ...,
+    liftBatches, channelBatches, heightBatches; their sums are those of
+    the averages),
     the pooled mean and M2 of eps_s, the eps_s histogram of the bed volume
     (alphaHistogram), the window start and RtauCells (a restart with
     another RtauCells is a fatal error).  A state without alphaHistogram,
-    liftBatches or channelBatches (written before they existed) restarts
-    them afresh, with a warning.  A state written before the standard
-    errors existed (the list sums alone) still restarts: its sums continue
-    the averages, the errors start afresh (with a warning).
+    liftBatches, channelBatches or heightBatches (written before they
+    existed) restarts them afresh, with a warning.  A state written before
+    the standard errors existed (the list sums alone) still restarts: its
+    sums continue the averages, the errors start afresh (with a warning).
 
 Usage
     \verbatim
@@ -173,6 +192,7 @@ Usage
         channelAlpha                0.2;    // (0, emulsionAlpha]
         channelFractionMin          0.25;   // [0, 1]
         alphaFixedBed               0.5;    // (0, 1]
+        massCentreHeightMax         1.6;    // > 0 and finite
         distributorPatches          (inlet); // patch names or regexps
         outletPatches               (outlet);
         // upDirection              (0 1 0); // default: -g
@@ -263,6 +283,9 @@ public:
 
         //- Fraction of the samples with a gas channel through the bed
         scalar channelFraction;
+
+        //- Centre-of-mass height over the solids height (NaN: no sample)
+        scalar massCentreHeight;
     };
 
     //- Width of the bins of the eps_s histogram
@@ -302,6 +325,7 @@ private:
         scalar channelAlpha_;
         scalar channelFractionMin_;
         scalar alphaFixedBed_;
+        scalar massCentreHeightMax_;
 
         //- The patches the gas enters and leaves by
         labelHashSet distributorPatches_;
@@ -309,6 +333,11 @@ private:
 
         //- Unit vector against gravity
         vector up_;
+
+        //- The distributor's area-weighted mean height along up_, and its
+        //  area
+        scalar distributorHeight_;
+        scalar distributorArea_;
 
         //- Bed volume per eps_s bin of binWidth, summed over the samples
         scalarList alphaHistogram_;
@@ -337,6 +366,9 @@ private:
 
         //- channelFraction: 1 per sample with a channel, over 1 per sample
         batchMeans channelBatches_;
+
+        //- massCentreHeight: its value per sample, over 1 per sample
+        batchMeans heightBatches_;
 
         //- Time of the first sample of the window (restart state)
         scalar windowStart_;
