@@ -20,6 +20,7 @@ import pytest
 from foamlib import FoamFile
 from test_solver import field
 
+from cohesivefoam.regimes import REGIMES as REGIME_NAMES
 from conftest import FOAM_ENV, STOCK_TUTORIALS, TOP, Runner, copy_case
 
 FLUIDISED_BED = STOCK_TUTORIALS / "multiphase/twoPhaseEulerFoam/RAS/fluidisedBed"
@@ -913,7 +914,8 @@ ALL_FUNCS = [
     "bedStatistics",
     "fluidizationRegime",
 ]
-REGIMES = {"bubbling", "bubblingClustering", "bubblelessExpansion", "stationary"}
+# every word the regime column can hold (the classifier's own list)
+REGIMES = set(REGIME_NAMES)
 DAT_FILES = {
     "shearYieldRatio": ["F.dat", "RtauCDF.dat"],
     "solidsVelocityVariance": ["variance.dat"],
@@ -1118,9 +1120,9 @@ def test_restart_continuity(
 
     # Up to T/2 both runs are the same computation: identical state
     a, b = state_numbers(full, "0.005"), state_numbers(halves, "0.005")
-    # 12 entries of the objects, 9 of each of the 8 batch-means states (7
+    # 12 entries of the objects, 9 of each of the 9 batch-means states (8
     # of fluidizationRegime, 1 of granularTemperatureAverage)
-    assert set(a) == set(b) and len(a) == 84, sorted(a)
+    assert set(a) == set(b) and len(a) == 93, sorted(a)
     for key in a:
         np.testing.assert_array_equal(b[key], a[key], err_msg=key)
 

@@ -255,7 +255,8 @@ def test_of12_restart_reads_the_state_back(of12_site: Of12Site, tmp_path: Path) 
     half, end = f"{STEPS // 2 * 2e-4:g}", f"{STEPS * 2e-4:g}"
     # up to T/2 the same computation: the same state
     a, b = state(full, half), state(halves, half)
-    assert set(a) == set(b) and len(a) == 84, sorted(a)
+    # the v1912 test's 93: 12 entries, 9 of each of the 9 batch-means states
+    assert set(a) == set(b) and len(a) == 93, sorted(a)
     for key in a:
         np.testing.assert_array_equal(b[key], a[key], err_msg=key)
 
@@ -267,7 +268,7 @@ def test_of12_restart_reads_the_state_back(of12_site: Of12Site, tmp_path: Path) 
     # the first half's batches (batch size 1 here: one sample each) come
     # from the stored state, bit for bit; a lost state would have none
     batches = [k for k in a if k.endswith(".batchNum")]
-    assert len(batches) == 8
+    assert len(batches) == 9  # 8 of fluidizationRegime, 1 of Theta
     for key in batches:
         assert len(a[key]) == len(b[key]) == STEPS, key
         np.testing.assert_array_equal(
