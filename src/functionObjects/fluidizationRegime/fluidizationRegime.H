@@ -126,11 +126,11 @@ Description
     1 to 3 s; the beds that stayed: -0.007 to +0.005 m/s, the upper end a
     partly lifted (960, 0.05) bed, just under the threshold);
     massCentreHeightMax 1.6 (the saved fields of 55 runs at 8 and 4 d_p,
-    means over 1 to 3 or 6 s: bubbling and clustering beds 0.81 to 1.35,
-    at most 1.44 at any saved time; a partly lifted (960, 0.01) bed 1.46;
-    packed beds 0.79 to 0.87; plugs 1.81 to 2.53.  The plugs of N_Bo 3840
-    rise until about 3 s, then stay at the outlet with liftVelocity about
-    0).
+    means over each run's window: bubbling and clustering beds 0.81 to
+    1.35, at most 1.44 at any saved time; a partly lifted (960, 0.01) bed
+    1.46; packed and dense beds 0.79 to 1.01; plugs 1.81 to 2.83.  The
+    plugs of N_Bo 3840 rise until 2 to 3 s, then stay at the outlet with
+    liftVelocity about 0).
 
     The study's stationary bed is not fluidized: the gas bypasses it
     through channels, or it sits on the distributor as one body.  A still
