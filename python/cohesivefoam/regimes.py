@@ -14,10 +14,12 @@ this order:
    the domain as one body) or ``massCentreHeight >= massCentreHeightMax``
    (the solids' centre of mass is as high as that of a bed that doubled its
    packed height: it stands at the outlet): no fluidization regime;
-1. stationary: ``tensileCellFraction >= tensileFractionStationary``,
-   ``meanSolidsSpeed <= speedMax`` and either ``channelFraction >=
-   channelFractionMin`` (a gas channel from the distributor to the
-   freeboard) or ``alphaBed >= alphaFixedBed`` (the bed has not expanded);
+1. stationary: cohesion holds the bed (``tensileCellFraction >=
+   tensileFractionStationary`` or ``F >= FBubbleless``: yield-dominated
+   throughout, as a packed bed above eps_c), ``meanSolidsSpeed <=
+   speedMax`` and either ``channelFraction >= channelFractionMin`` (a gas
+   channel from the distributor to the freeboard) or ``alphaBed >=
+   alphaFixedBed`` (the bed has not expanded);
 2. bubblelessExpansion: ``F >= FBubbleless``, ``bandFraction >=
    bandFractionMin``, ``alphaSpread <= alphaSpreadMax``, ``|alphaBed -
    alphaEmulsion| <= alphaDifferenceMax``, ``meanSolidsSpeed <=
