@@ -228,14 +228,16 @@ def can_decompose(case: Path) -> bool:
     return (case / "system/decomposeParDict").is_file()
 
 
-def estimate_cells(template: Path, resolution: str | None = None) -> int | None:
+def estimate_cells(
+    template: Path, resolution: str | None = None, geometry: str | None = None
+) -> int | None:
     """The template's cell count: its mesh (constant/polyMesh/owner), else
     nx * ny * nz of its ``system/meshParameters`` resolution (the
-    cohesiveFluidisedBed tutorials), or of ``resolution`` (a point's
-    ``resolution`` switch; the template's mesh does not count then); None
+    cohesiveFluidisedBed tutorials), or of ``resolution`` and ``geometry``
+    (a point's switches; the template's mesh does not count then); None
     when it cannot tell."""
     owner = template / "constant/polyMesh/owner"
-    if owner.is_file() and resolution is None:
+    if owner.is_file() and resolution is None and geometry is None:
         with owner.open("rb") as f:
             head = f.read(2048).decode(errors="replace")
         for word in head.split():
@@ -245,7 +247,7 @@ def estimate_cells(template: Path, resolution: str | None = None) -> int | None:
     meshp = template / "system/meshParameters"
     if meshp.is_file():
         try:
-            return switches.mesh_size(meshp, resolution)
+            return switches.mesh_size(meshp, resolution, geometry)
         except Exception:  # noqa: BLE001 - a dictionary foamlib cannot parse
             return None
     return None
@@ -253,12 +255,15 @@ def estimate_cells(template: Path, resolution: str | None = None) -> int | None:
 
 def study_cells(template: Path, points: Sequence[Point]) -> int | None:
     """The largest point's cell count (estimate_cells, with each point's
-    ``resolution`` switch)."""
-    resolutions = {
-        next((str(x.value) for x in p.settings if x.name == "resolution"), None)
-        for p in points
-    } or {None}
-    counts = [estimate_cells(template, r) for r in resolutions]
+    ``resolution`` and ``geometry`` switches)."""
+
+    def switched(point: Point, name: str) -> str | None:
+        return next((str(x.value) for x in point.settings if x.name == name), None)
+
+    meshes = {(switched(p, "resolution"), switched(p, "geometry")) for p in points} or {
+        (None, None)
+    }
+    counts = [estimate_cells(template, r, g) for r, g in meshes]
     known = [c for c in counts if c is not None]
     return max(known) if known else None
 

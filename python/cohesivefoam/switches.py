@@ -14,7 +14,12 @@ dictionary entry of the template case:
   must exist in the template, and its values are the case's to check (the
   solver's fatal error fails the point, with its message);
 - the mesh (``resolution``, one of the template's ``resolutions`` in
-  ``system/meshParameters``).  That file is edited as text: foamlib cannot
+  ``system/meshParameters``) and the bed's depth (``geometry``: ``2D``, one
+  cell deep with empty front and back, or ``pseudo2D``, the study's: the
+  resolution's ``nDepth`` cells deep between front and back walls, which
+  take the side walls' conditions, as liBedPseudo2D builds it; issue 13,
+  docs/model-identification.md, "The front and back walls hold the bed").
+  That file is edited as text: foamlib cannot
   parse its ``${resolutions.${resolution}.nx}`` (nor can it any file with
   such nested variables; a FILE:KEY switch on one is refused with that
   reason, not a traceback).
@@ -47,6 +52,16 @@ DRAG_LAWS = ("SyamlalOBrien", "GidaspowErgunWenYu", "WenYu", "Ergun", "Gibilaro"
 
 _TRUE = ("on", "yes", "true", "y")
 _FALSE = ("off", "no", "false", "n", "none")
+
+#: The top-level meshParameters entries each ``geometry`` sets (blockMeshDict
+#: reads them; liBedPseudo2D/system/meshParameters overrides the same two)
+GEOMETRIES: dict[str, tuple[tuple[str, str], ...]] = {
+    "2D": (("frontAndBackType", "empty"), ("nz", "1")),
+    "pseudo2D": (
+        ("frontAndBackType", "wall"),
+        ("nz", "${resolutions.${resolution}.nDepth}"),
+    ),
+}
 
 #: What a switch value may look like: it becomes part of a directory name
 _VALUE = re.compile(r"[A-Za-z0-9.+-]+")
@@ -128,6 +143,13 @@ KNOWN: dict[str, Switch] = {
         Switch("specularity", PARAMETERS, ("specularity",), bounds=(0.0, 1.0)),
         Switch("dragModel", PARAMETERS, ("dragModel",), DRAG_LAWS),
         Switch("resolution", MESH_PARAMETERS, ("resolution",), text=True),
+        Switch(
+            "geometry",
+            MESH_PARAMETERS,
+            tuple(key for key, _ in GEOMETRIES["2D"]),
+            tuple(GEOMETRIES),
+            text=True,
+        ),
     )
 }
 
@@ -317,16 +339,19 @@ def resolutions(text: str) -> dict[str, dict[str, str]]:
     }
 
 
-def mesh_size(path: Path, resolution: str | None = None) -> int | None:
+def mesh_size(
+    path: Path, resolution: str | None = None, geometry: str | None = None
+) -> int | None:
     """nx * ny * nz of a meshParameters file at its own resolution, or at
-    ``resolution``; None when the file does not say (nz may name the
-    resolution's nDepth, as liBedPseudo2D's does)."""
+    ``resolution``, and its own depth or ``geometry``'s; None when the file
+    does not say (nz may name the resolution's nDepth, as liBedPseudo2D's
+    does)."""
     text = mesh_parameters_text(path)
     top = top_entries(text)
     sizes = resolutions(text).get(resolution or top.get("resolution", ""))
     if sizes is None:
         return None
-    nz_text = top.get("nz", "1")
+    nz_text = dict(GEOMETRIES[geometry])["nz"] if geometry else top.get("nz", "1")
     nz = sizes.get("nDepth", "1") if "nDepth" in nz_text else nz_text
     try:
         dims = (int(sizes["nx"]), int(sizes["ny"]), int(nz))
@@ -337,11 +362,18 @@ def mesh_size(path: Path, resolution: str | None = None) -> int | None:
 
 def _check_text_entry(path: Path, s: Setting) -> None:
     text = mesh_parameters_text(path)
-    key = s.keys[-1]
-    if len(s.keys) != 1 or len(_top_entry(re.escape(key)).findall(text)) != 1:
-        raise SwitchError(
-            f"--switch {s.name}: {path} has no single top-level entry {key}"
-        )
+    for key in s.keys:
+        if len(_top_entry(re.escape(key)).findall(text)) != 1:
+            raise SwitchError(
+                f"--switch {s.name}: {path} has no single top-level entry {key}"
+            )
+    if s.name == "geometry" and s.value == "pseudo2D":
+        shallow = [n for n, r in resolutions(text).items() if "nDepth" not in r]
+        if shallow:
+            raise SwitchError(
+                f"--switch geometry: the resolutions {', '.join(shallow)} of "
+                f"{path} have no nDepth (the cells across the depth)"
+            )
     if s.name == "resolution":
         names = tuple(resolutions(text))
         if str(s.value) not in names:
@@ -379,21 +411,27 @@ def apply(case_file: Path, setting: Setting) -> None:
 
 
 def _apply_text(case_file: Path, setting: Setting) -> None:
-    """Replace the value of the one top-level ``KEY value;`` line of the
-    file, keeping the rest of it (comments included) as it is."""
-    pattern = _top_entry(re.escape(setting.keys[-1]))
-    text = case_file.read_text()
-    new, n = pattern.subn(
-        lambda m: f"{m.group(1)}{m.group(2)}{setting.value};", text, count=2
+    """Replace the value of each top-level ``KEY value;`` line the setting
+    names (``geometry``: the entries of GEOMETRIES), keeping the rest of
+    the file (comments included) as it is."""
+    entries = (
+        GEOMETRIES[str(setting.value)]
+        if setting.name == "geometry"
+        else ((setting.keys[-1], str(setting.value)),)
     )
-    if n != 1:
-        raise SwitchError(
-            f"{case_file}: {n} top-level entries {setting.keys[-1]}, expected 1"
+    text = case_file.read_text()
+    for key, value in entries:
+        pattern = _top_entry(re.escape(key))
+        text, n = pattern.subn(
+            lambda m, v=value: f"{m.group(1)}{m.group(2)}{v};", text, count=2
         )
-    case_file.write_text(new)
-    got = pattern.findall(mesh_parameters_text(case_file))
-    if [g[2].strip() for g in got] != [str(setting.value)]:
-        raise SwitchError(
-            f"{case_file}: {setting.keys[-1]} is {got!r} after setting it to "
-            f"{setting.value!r}"
-        )
+        if n != 1:
+            raise SwitchError(f"{case_file}: {n} top-level entries {key}, expected 1")
+    case_file.write_text(text)
+    now = mesh_parameters_text(case_file)
+    for key, value in entries:
+        got = _top_entry(re.escape(key)).findall(now)
+        if [g[2].strip() for g in got] != [value]:
+            raise SwitchError(
+                f"{case_file}: {key} is {got!r} after setting it to {value!r}"
+            )

@@ -626,6 +626,17 @@ def test_choose_layout_limits() -> None:
     assert runner.study_cells(study.DEFAULT_TEMPLATE, points) == 85 * 217
     plain = [study.Point(48, 0.05, 5)]
     assert runner.study_cells(study.DEFAULT_TEMPLATE, plain) == 42 * 108
+    # a geometry switch: liBed2D made pseudo-2D counts as liBedPseudo2D
+    for resolution in ("coarse", "fine"):
+        assert runner.estimate_cells(
+            study.DEFAULT_TEMPLATE, resolution, "pseudo2D"
+        ) == runner.estimate_cells(pseudo, resolution)
+    deep = [
+        study.Point(48, 0.05, 5, settings=(*switches.parse_switch(r), g))
+        for r in ("resolution=fine", "resolution=coarse")
+        for g in switches.parse_switch("geometry=2D,pseudo2D")
+    ]
+    assert runner.study_cells(study.DEFAULT_TEMPLATE, deep) == 85 * 217 * 5
     assert runner.can_decompose(pseudo)
     # liBed2D's Allrun takes -np (runSolver: decomposePar, mpirun,
     # reconstructPar); an Allrun without it cannot be decomposed

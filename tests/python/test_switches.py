@@ -279,13 +279,47 @@ def test_resolution_switch_sets_each_points_mesh(
     assert again.returncode == 0 and "2 points: 2 done" in again.stdout, again.stdout
 
 
+def test_geometry_switch_makes_the_bed_pseudo2D(
+    tmp_path: Path, meshed_template: Path
+) -> None:
+    """--switch geometry=2D,pseudo2D: the 2D point's meshParameters is the
+    template's; the pseudo-2D point's differs in exactly its two entries,
+    frontAndBackType and nz, set as liBedPseudo2D overrides them."""
+    args = ("--switch", "geometry=2D,pseudo2D", "--end-time", "0.2")
+    proc = regime_map(tmp_path, *args, template=meshed_template)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    original = MESH_PARAMETERS.read_text().splitlines()
+    flat = tmp_path / "regimeMap/NBo48_aCoh0.01_u5_geometry-2D"
+    assert (flat / "system/meshParameters").read_text().splitlines() == original
+    deep = tmp_path / "regimeMap/NBo48_aCoh0.01_u5_geometry-pseudo2D"
+    text = (deep / "system/meshParameters").read_text()
+    changed = {
+        b.split()[0]: b.split(None, 1)[1].split(";")[0]
+        for a, b in zip(original, text.splitlines(), strict=True)
+        if a != b
+    }
+    pseudo = (
+        TOP / "tutorials/cohesiveFluidisedBed/liBedPseudo2D/system/meshParameters"
+    ).read_text()
+    overrides = dict(re.findall(r"(?m)^(frontAndBackType|nz)\s+([^;]+);", pseudo))
+    assert (
+        changed
+        == overrides
+        == {
+            "frontAndBackType": "wall",
+            "nz": "${resolutions.${resolution}.nDepth}",
+        }
+    )
+
+
 @pytest.mark.parametrize(
     ("spec", "words"),
     [
+        ("geometry=3D", ["'3D'", "2D, pseudo2D"]),
         ("resolution=medium", ["'medium'", "coarse, fine, umf, preview"]),
         ("system/meshParameters:nz=2", ["foamlib cannot parse", "meshParameters"]),
     ],
-    ids=["unknown-resolution", "unparsable-file"],
+    ids=["unknown-geometry", "unknown-resolution", "unparsable-file"],
 )
 def test_mesh_switch_errors(
     tmp_path: Path, meshed_template: Path, spec: str, words: list[str]
