@@ -88,6 +88,9 @@ class Switch:
     #: a top-level ``KEY value;`` line edited as text (a file foamlib cannot
     #: parse); its valid values come from the template (check_template)
     text: bool = False
+    #: for a text switch whose value stands for several lines: each value's
+    #: (KEY, text) pairs (None: the value itself, in the line of keys[-1])
+    entries: tuple[tuple[str, tuple[tuple[str, str], ...]], ...] | None = None
 
     def check(self, value: str) -> str | float:
         """The value as written to the dictionary, or SwitchError."""
@@ -149,6 +152,7 @@ KNOWN: dict[str, Switch] = {
             tuple(key for key, _ in GEOMETRIES["2D"]),
             tuple(GEOMETRIES),
             text=True,
+            entries=tuple(GEOMETRIES.items()),
         ),
     )
 }
@@ -360,20 +364,32 @@ def mesh_size(
     return math.prod(dims) if min(dims) > 0 else None
 
 
+def text_entries(setting: Setting) -> tuple[tuple[str, str], ...]:
+    """The (KEY, text) lines a text setting writes: its switch's entries for
+    its value, else the value in the line of its last key."""
+    known = KNOWN.get(setting.name)
+    if known is not None and known.entries is not None:
+        return dict(known.entries)[str(setting.value)]
+    return ((setting.keys[-1], str(setting.value)),)
+
+
 def _check_text_entry(path: Path, s: Setting) -> None:
     text = mesh_parameters_text(path)
-    for key in s.keys:
+    per_resolution = resolutions(text)
+    for key, value in text_entries(s):
         if len(_top_entry(re.escape(key)).findall(text)) != 1:
             raise SwitchError(
                 f"--switch {s.name}: {path} has no single top-level entry {key}"
             )
-    if s.name == "geometry" and s.value == "pseudo2D":
-        shallow = [n for n, r in resolutions(text).items() if "nDepth" not in r]
-        if shallow:
-            raise SwitchError(
-                f"--switch geometry: the resolutions {', '.join(shallow)} of "
-                f"{path} have no nDepth (the cells across the depth)"
-            )
+        # a line that reads an entry of the resolution in use needs it in
+        # every resolution (e.g. nDepth, the cells across the depth)
+        for needed in re.findall(r"\$\{resolutions\.\$\{resolution\}\.(\w+)\}", value):
+            missing = [n for n, r in per_resolution.items() if needed not in r]
+            if missing:
+                raise SwitchError(
+                    f"--switch {s.name}: the resolutions {', '.join(missing)} "
+                    f"of {path} have no {needed}"
+                )
     if s.name == "resolution":
         names = tuple(resolutions(text))
         if str(s.value) not in names:
@@ -412,13 +428,9 @@ def apply(case_file: Path, setting: Setting) -> None:
 
 def _apply_text(case_file: Path, setting: Setting) -> None:
     """Replace the value of each top-level ``KEY value;`` line the setting
-    names (``geometry``: the entries of GEOMETRIES), keeping the rest of
-    the file (comments included) as it is."""
-    entries = (
-        GEOMETRIES[str(setting.value)]
-        if setting.name == "geometry"
-        else ((setting.keys[-1], str(setting.value)),)
-    )
+    writes (text_entries), keeping the rest of the file (comments included)
+    as it is."""
+    entries = text_entries(setting)
     text = case_file.read_text()
     for key, value in entries:
         pattern = _top_entry(re.escape(key))

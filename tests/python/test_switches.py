@@ -330,6 +330,22 @@ def test_mesh_switch_errors(
     assert not (tmp_path / "regimeMap").exists()
 
 
+def test_pseudo2D_needs_every_resolutions_depth(
+    tmp_path: Path, meshed_template: Path
+) -> None:
+    """A resolution without nDepth could not be made pseudo-2D: refused in
+    one line, naming it, before anything is written."""
+    mesh = meshed_template / "system/meshParameters"
+    text = mesh.read_text()
+    assert text.count("nDepth 3;") == 1
+    mesh.write_text(text.replace("nDepth 3;", ""))
+    proc = regime_map(
+        tmp_path, "--switch", "geometry=pseudo2D", template=meshed_template
+    )
+    one_line_error(proc, "resolutions coarse", "no nDepth")
+    assert not (tmp_path / "regimeMap").exists()
+
+
 def test_a_known_switch_needs_its_dictionary(tmp_path: Path) -> None:
     """The fake bed has no turbulenceProperties.particles: refused."""
     proc = regime_map(tmp_path, "--switch", "yieldStressLimit=capped")
