@@ -8,7 +8,8 @@ dictionary entry of the template case:
   values checked before anything is written (``KNOWN``): the cohesion
   model's (``cohesiveHeating``, ``dissipationTerm``, ``yieldStressLimit``,
   ...) in ``constant/turbulenceProperties.particles`` and the case's
-  (``specularity``, ``dragModel``) in the parameters file;
+  (``specularity``, ``wallAdhesion``, ``frontAndBackWalls``, ``dragModel``)
+  in the parameters file;
 - any other entry, given as ``FILE:KEY/KEY/...=V1,V2`` (the file relative
   to the template, the keys as foamDictionary's ``-entry`` spells them); it
   must exist in the template, and its values are the case's to check (the
@@ -144,6 +145,8 @@ KNOWN: dict[str, Switch] = {
         _gu("shearStress", "kinetic", "total"),
         _gu("lambertW", "winitzki", "exact"),
         Switch("specularity", PARAMETERS, ("specularity",), bounds=(0.0, 1.0)),
+        Switch("wallAdhesion", PARAMETERS, ("wallAdhesion",), bounds=(0.0, math.inf)),
+        Switch("frontAndBackWalls", PARAMETERS, ("frontAndBackWalls",), ("off", "on")),
         Switch("dragModel", PARAMETERS, ("dragModel",), DRAG_LAWS),
         Switch("resolution", MESH_PARAMETERS, ("resolution",), text=True),
         Switch(
@@ -275,6 +278,16 @@ def check_template(
     dictionary is): checked before the study writes anything."""
     checked: set[tuple[str, tuple[str, ...], str | float]] = set()
     for variant in variants:
+        values = {s.name: s.value for s in variant}
+        if (
+            values.get("geometry") == "pseudo2D"
+            and values.get("frontAndBackWalls") == "on"
+        ):
+            raise SwitchError(
+                "--switch frontAndBackWalls=on with geometry=pseudo2D: that bed "
+                "resolves its front and back walls (the stress stands for them "
+                "on the 2D bed)"
+            )
         for s in variant:
             rel = resolve_file(s, parameters_file)
             if (rel, s.keys, s.value) in checked:

@@ -204,15 +204,18 @@ def test_liBed2D(foam: Runner, tutorials: Path) -> None:
 
 
 def test_liBed2D_wall_and_drag_options(foam: Runner, tutorials: Path) -> None:
-    """-specularity and -drag (issue 13's switches of the case) reach the
-    particle wall conditions and the drag law the solver selects; without
-    them the case keeps its defaults (0.01, SyamlalOBrien)."""
+    """-specularity, -wallAdhesion, -frontAndBackWalls and -drag (issue
+    13's switches of the case) reach the particle wall conditions, the
+    front and back walls' stress and the drag law the solver selects;
+    without them the case keeps its defaults (0.01, 0: the Johnson-Jackson
+    wall, off, SyamlalOBrien)."""
     case = tutorials / "liBed2D"
     allrun(
         foam,
         case,
         *("-endTime", SHORT, "-writeInterval", SHORT),
         *("-specularity", "0.5", "-drag", "GidaspowErgunWenYu"),
+        *("-wallAdhesion", "0.25", "-frontAndBackWalls", "on"),
     )
     assert_solver_finished(case, SHORT)
     end = latest_time(case)
@@ -221,12 +224,21 @@ def test_liBed2D_wall_and_drag_options(foam: Runner, tutorials: Path) -> None:
         value = wall["specularityCoefficient"]
         # v1912 writes it back as a dimensioned scalar
         assert float(np.ravel(getattr(value, "value", value))[-1]) == 0.5, name
+    wall = FoamFieldFile(end / "U.particles").boundary_field["walls"]
+    assert wall["type"] == "adhesiveJohnsonJacksonSlip"
+    assert wall["wallAdhesion"] == 0.25
+    # the front and back walls' stress (constant/fvOptions) with the same law
+    tau = np.asarray(FoamFieldFile(end / "tauFrontAndBack.particles").internal_field)
+    assert tau.max() > 0
     log = (case / "log.cohesiveTwoPhaseEulerFoam").read_text()
     assert "Selecting dragModel for (particles in air): GidaspowErgunWenYu" in log
+    assert "specularity 0.5, wallAdhesion 0.25" in log  # frontAndBackWallStress
 
     defaults = FoamFile(case / "constant/cohesionParameters")
     assert defaults["specularity"] == 0.01
     assert defaults["dragModel"] == "SyamlalOBrien"
+    assert defaults["wallAdhesion"] == 0
+    assert defaults["frontAndBackWalls"] is False
 
 
 def test_liBed2D_fine_mesh_is_the_studys(foam: Runner, tutorials: Path) -> None:

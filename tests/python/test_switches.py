@@ -64,10 +64,18 @@ def test_known_switches_check_their_values() -> None:
     ]
     spec = switches.parse_switch("specularity=0.5,1e-3,0.5")
     assert [s.value for s in spec] == [0.5, 1e-3]  # numbers, duplicates dropped
+    adhesion = switches.parse_switch("wallAdhesion=0,0.5,2")
+    assert [s.value for s in adhesion] == [0.0, 0.5, 2.0]  # no upper bound
+    assert {s.file for s in adhesion} == {switches.PARAMETERS}
+    walls = switches.parse_switch("frontAndBackWalls=off,on")
+    assert [s.value for s in walls] == ["off", "on"]
     for bad, words in (
         ("dissipationTerm=sinks", ["'sinks'", "sink, source, boundedSource, off"]),
         ("specularity=2", ["'2'", "[0, 1]"]),
         ("specularity=nan", ["'nan'"]),
+        ("wallAdhesion=-0.1", ["'-0.1'", "[0, inf]"]),
+        ("wallAdhesion=inf", ["'inf'"]),
+        ("frontAndBackWalls=yes", ["'yes'", "off, on"]),
         ("dragModel=Syamlal", ["SyamlalOBrien", "GidaspowErgunWenYu"]),
         ("heating=on", ["unknown switch 'heating'", "cohesiveHeating"]),
         ("cohesiveHeating", ["NAME=V1,V2"]),
@@ -343,6 +351,24 @@ def test_pseudo2D_needs_every_resolutions_depth(
         tmp_path, "--switch", "geometry=pseudo2D", template=meshed_template
     )
     one_line_error(proc, "resolutions coarse", "no nDepth")
+    assert not (tmp_path / "regimeMap").exists()
+
+
+def test_front_and_back_walls_stress_is_not_for_the_pseudo2D_bed(
+    tmp_path: Path, meshed_template: Path
+) -> None:
+    """frontAndBackWalls=on stands for the walls a 2D bed lacks: with
+    geometry=pseudo2D (which has them) refused in one line before anything
+    is written; each alone is a valid variant."""
+    params = meshed_template / "constant/cohesionParameters"
+    params.write_text(params.read_text() + "frontAndBackWalls off;\n")
+    proc = regime_map(
+        tmp_path,
+        *("--switch", "geometry=2D,pseudo2D"),
+        *("--switch", "frontAndBackWalls=off,on"),
+        template=meshed_template,
+    )
+    one_line_error(proc, "frontAndBackWalls=on with geometry=pseudo2D")
     assert not (tmp_path / "regimeMap").exists()
 
 

@@ -8,6 +8,7 @@
 #include "addToRunTimeSelectionTable.H"
 #include "volFields.H"
 #include "strictEntries.H"
+#include "adhesiveWallLaw.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -151,19 +152,16 @@ void Foam::adhesiveJohnsonJacksonSlipFvPatchVectorField::updateCoeffs()
     const vectorField Uc(patchInternalField());
     const scalarField magUt(mag(Uc - n*(n & Uc)));
 
-    // The stress the no-slip wall would exert per unit of f, and the share
-    // of it the adhesion takes (f_a >= 1: the wall holds the solids)
-    const scalarField stressPerF
+    // The share of the no-slip wall's stress the adhesion takes (f_a >= 1:
+    // the wall holds the solids), added to the Johnson-Jackson fraction
+    valueFraction() = adhesiveWallLaw::valueFraction
     (
-        alpha*rho*nut*patch().deltaCoeffs()*magUt
+        valueFraction(),
+        adhesiveWallLaw::adhesionFraction
+        (
+            wallAdhesion_, tauY, alpha, rho, nut, patch().deltaCoeffs(), magUt
+        )
     );
-    const scalarField fAdhesion
-    (
-        wallAdhesion_*max(tauY, scalar(0))
-       /max(stressPerF, VSMALL)
-    );
-
-    valueFraction() = min(valueFraction() + fAdhesion, scalar(1));
 }
 
 

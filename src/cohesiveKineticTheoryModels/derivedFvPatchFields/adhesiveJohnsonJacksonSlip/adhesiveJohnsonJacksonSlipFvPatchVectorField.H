@@ -34,7 +34,9 @@ Description
     the solids slip with the Johnson-Jackson stress plus tau_a, or, where
     that would take more than the no-slip stress, the wall holds them
     (f = 1, no slip).  This is the Coulomb law of a yield stress at the
-    wall, explicit in U_t (the velocity of the previous evaluation).
+    wall, explicit in U_t (the velocity of the previous evaluation); the
+    law is adhesiveWallLaw.H's, shared with the fvOption
+    frontAndBackWallStress (the same walls' stress on a 2D mesh).
 
     Why: on Johnson-Jackson walls of specularity 0.01 a strongly cohesive
     bed lifts off the distributor as one rigid plug (the wall shear is
