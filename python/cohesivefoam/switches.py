@@ -418,8 +418,14 @@ def apply(case_file: Path, setting: Setting) -> None:
         _apply_text(case_file, setting)
         return
     f = FoamFile(case_file)
+    value: str | float | bool = setting.value
+    known = KNOWN.get(setting.name)
+    if known is not None and known.choices == ("off", "on"):
+        # an OpenFOAM Switch: written as a bool (foamlib warns on a string
+        # that reads back as one)
+        value = value == "on"
     with f:
-        f[setting.keys] = setting.value
+        f[setting.keys] = value
     got = FoamFile(case_file).get(setting.keys)
     try:
         wanted: float | None = float(setting.value)

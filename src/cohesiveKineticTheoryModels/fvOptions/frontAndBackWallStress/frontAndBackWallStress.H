@@ -37,9 +37,9 @@ Description
     cell of a pseudo-2D mesh has the same d = 2/(W/3) = 6/W.
 
     Not included: the walls' flux of granular energy (Johnson-Jackson's
-    production by slip and dissipation by wall collisions: 0.03/eps_s of
-    the bulk collisional dissipation at W = 21 d_p and e = e_w, 6 % at
-    eps_s 0.5) and the gas's wall friction (12 mu_g/W^2 = 21 kg/m^3/s at
+    production by slip and dissipation by wall collisions: 0.014/eps_s of
+    the bulk collisional dissipation at W = 21.6 d_p, e = 0.9 and e_w =
+    0.955, 3 % at eps_s 0.5) and the gas's wall friction (12 mu_g/W^2 = 21 kg/m^3/s at
     W = 3.2 mm, below 1e-3 of the packed bed's drag coefficient).
 
     The mesh must be 2D (one empty direction: the walls' normal); a mesh
