@@ -51,7 +51,8 @@ LAMBERTW_REFERENCE = TOP / "tests" / "fixtures" / "lambertW" / "reference.dat"
 COHESIVE_SOLVER = "cohesiveTwoPhaseEulerFoam"
 STOCK_SOLVER = "twoPhaseEulerFoam"
 # Every variant loads them, the stock one too: the reference bed's walls
-# (JohnsonJacksonParticleSlipZeroRef) and schemes (consistent*) are ours
+# (adhesiveJohnsonJacksonSlip at wallAdhesion 0: Johnson-Jackson) and schemes
+# (consistent*) are ours
 COHESIVE_LIBS = (
     '("libcohesiveKineticTheoryModels.so" "libcohesiveInterpolationSchemes.so"'
     ' "libcohesiveFunctionObjects.so")'

@@ -307,23 +307,27 @@ def test_liBedPseudo2D(foam: Runner, tutorials: Path) -> None:
     assert (nx, ny, nz) == (42, 108, 3)
     assert check_mesh_cells(case) == nx * ny * nz
 
-    # front and back are walls with the Johnson-Jackson conditions
+    # front and back are walls with the side walls' conditions: Johnson-
+    # Jackson (adhesiveJohnsonJacksonSlip without adhesion is that exactly)
     patches = boundary(case)
     assert patches["frontAndBack"]["type"] == "wall"
     end = latest_time(case)
     for field, bc in (
-        ("U.particles", "JohnsonJacksonParticleSlipZeroRef"),
+        ("U.particles", "adhesiveJohnsonJacksonSlip"),
         ("Theta.particles", "JohnsonJacksonParticleTheta"),
     ):
         bf = FoamFieldFile(end / field).boundary_field
         assert bf["frontAndBack"]["type"] == bc
         assert bf["walls"]["type"] == bc
+    particle_walls = FoamFieldFile(end / "U.particles").boundary_field
+    assert particle_walls["frontAndBack"]["wallAdhesion"] == 0
     assert_bed_mass(foam, case, ny)
 
 
 def test_liBed2D_conserves_the_solids(foam: Runner, tutorials: Path) -> None:
     """0.1 s on the preview mesh: the bed keeps its mass to 1e-6 (measured
-    1.6e-7).  The walls use JohnsonJacksonParticleSlipZeroRef; with v1912's
+    1.6e-7).  The walls use adhesiveJohnsonJacksonSlip, at wallAdhesion 0
+    JohnsonJacksonParticleSlipZeroRef's law (a zero wall velocity); with v1912's
     JohnsonJacksonParticleSlip the wall velocity is whatever the heap held
     (test_kineticTheoryBoundaryConditions.py), and an earlier run of this
     tutorial lost 0.3 % of the bed per second."""
