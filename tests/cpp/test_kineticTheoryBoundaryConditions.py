@@ -70,12 +70,14 @@ STEPS, DT_BED = 20, 1e-4
 
 
 def walls_condition(case: Path, lines: str) -> None:
-    """Replace the particle-wall condition of 0/U.particles."""
+    """Replace the particle-wall condition of 0/U.particles (the tutorial's
+    type and wallAdhesion entries) by lines."""
     path = case / "0/U.particles"
     text = path.read_text()
-    old = "type            JohnsonJacksonParticleSlipZeroRef;"
-    assert text.count(old) == 1, text
-    path.write_text(text.replace(old, lines))
+    old = "type            adhesiveJohnsonJacksonSlip;"
+    adhesion = re.compile(r"^\s*wallAdhesion\s+\$wallAdhesion;.*\n", re.MULTILINE)
+    assert text.count(old) == 1 and len(adhesion.findall(text)) == 1, text
+    path.write_text(adhesion.sub("", text).replace(old, lines))
 
 
 def wall_values(case: Path, name: str) -> np.ndarray:

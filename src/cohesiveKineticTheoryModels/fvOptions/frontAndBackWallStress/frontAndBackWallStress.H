@@ -39,8 +39,9 @@ Description
     Not included: the walls' flux of granular energy (Johnson-Jackson's
     production by slip and dissipation by wall collisions: 0.014/eps_s of
     the bulk collisional dissipation at W = 21.6 d_p, e = 0.9 and e_w =
-    0.955, 3 % at eps_s 0.5) and the gas's wall friction (12 mu_g/W^2 = 21 kg/m^3/s at
-    W = 3.2 mm, below 1e-3 of the packed bed's drag coefficient).
+    0.955, 3 % at eps_s 0.5) and the gas's wall friction (12 mu_g/W^2 =
+    21 kg/m^3/s at W = 3.2 mm, below 1e-3 of the packed bed's drag
+    coefficient).
 
     The mesh must be 2D (one empty direction: the walls' normal); a mesh
     that resolves the depth has the walls already, and is refused.  The
