@@ -159,7 +159,13 @@ void Foam::adhesiveJohnsonJacksonSlipFvPatchVectorField::updateCoeffs()
         valueFraction(),
         adhesiveWallLaw::adhesionFraction
         (
-            wallAdhesion_, tauY, alpha, rho, nut, patch().deltaCoeffs(), magUt
+            wallAdhesion_,
+            tauY,
+            adhesiveWallLaw::noSlipStressPerSpeed
+            (
+                alpha, rho, nut, patch().deltaCoeffs()
+            ),
+            magUt
         )
     );
 }

@@ -78,21 +78,31 @@ inline tmp<scalarField> johnsonJacksonFraction
 }
 
 
+//- The no-slip wall's stress per unit of f and of |U_t|, alpha rho nu d
+inline tmp<scalarField> noSlipStressPerSpeed
+(
+    const scalarField& alpha,
+    const scalarField& rho,
+    const scalarField& nu,
+    const scalarField& d
+)
+{
+    return alpha*rho*nu*d;
+}
+
+
 //- The value fraction of the wall cohesion wallAdhesion tau_y: tau_a over
-//  the stress alpha rho nu d |U_t| of the no-slip wall (>= 1: the wall
-//  alone holds the solids)
+//  the stress noSlipStressPerSpeed |U_t| of the no-slip wall (>= 1: the
+//  wall alone holds the solids)
 inline tmp<scalarField> adhesionFraction
 (
     const scalar wallAdhesion,
     const scalarField& tauY,
-    const scalarField& alpha,
-    const scalarField& rho,
-    const scalarField& nu,
-    const scalarField& d,
+    const scalarField& stressPerSpeed,
     const scalarField& magUt
 )
 {
-    const scalarField stressPerF(alpha*rho*nu*d*magUt);
+    const scalarField stressPerF(stressPerSpeed*magUt);
 
     return wallAdhesion*max(tauY, scalar(0))/max(stressPerF, VSMALL);
 }

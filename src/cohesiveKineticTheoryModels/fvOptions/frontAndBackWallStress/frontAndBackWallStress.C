@@ -10,6 +10,7 @@
 #include "fvMatrices.H"
 #include "fvmSup.H"
 #include "IOdictionary.H"
+#include "zeroGradientFvPatchFields.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -164,7 +165,8 @@ Foam::fv::frontAndBackWallStress::frontAndBackWallStress
             IOobject::AUTO_WRITE
         ),
         mesh,
-        dimensionedScalar("tauFrontAndBack", dimPressure, 0)
+        dimensionedScalar("tauFrontAndBack", dimPressure, 0),
+        zeroGradientFvPatchScalarField::typeName
     )
 {
     setNormal();
@@ -206,6 +208,16 @@ Foam::fv::frontAndBackWallStress::sinkCoeff
     const scalarField d(mesh_.nCells(), 6/depth_);
     const vectorField& Uc = U.primitiveField();
     const scalarField magUt(mag(Uc - normal_*(normal_ & Uc)));
+    const scalarField stressPerSpeed
+    (
+        adhesiveWallLaw::noSlipStressPerSpeed
+        (
+            alpha.primitiveField(),
+            rho.primitiveField(),
+            nu.primitiveField(),
+            d
+        )
+    );
 
     scalarField f
     (
@@ -230,22 +242,13 @@ Foam::fv::frontAndBackWallStress::sinkCoeff
             (
                 wallAdhesion_,
                 phaseField("tauYield").primitiveField(),
-                alpha.primitiveField(),
-                rho.primitiveField(),
-                nu.primitiveField(),
-                d,
+                stressPerSpeed,
                 magUt
             )
         );
     }
 
-    // The no-slip stress per unit of f and of velocity, alpha rho nu d
-    const scalarField stressPerFU
-    (
-        alpha.primitiveField()*rho.primitiveField()*nu.primitiveField()*d
-    );
-
-    tauWall_.primitiveFieldRef() = stressPerFU*f*magUt;
+    tauWall_.primitiveFieldRef() = stressPerSpeed*f*magUt;
     tauWall_.correctBoundaryConditions();
 
     tmp<volScalarField::Internal> tK
@@ -265,7 +268,7 @@ Foam::fv::frontAndBackWallStress::sinkCoeff
             dimensionedScalar("K", dimDensity/dimTime, 0)
         )
     );
-    tK.ref().field() = (2/depth_)*stressPerFU*f;
+    tK.ref().field() = (2/depth_)*stressPerSpeed*f;
 
     return tK;
 }
